@@ -1,0 +1,148 @@
+"""Service configuration: YAML files under configs/, validated by pydantic, overridden by CLI flags.
+
+Every model forbids unknown keys, so a misspelt key is an error that names it. Plugin blocks
+(``intent``, ``robot``) are validated by the chosen plugin's own ``Config`` model.
+"""
+
+from __future__ import annotations
+
+import ipaddress
+from pathlib import Path
+from typing import Any
+
+import yaml
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
+
+from ahead.errors import ConfigError
+from ahead.plugins import INTENT, ROBOT, PluginConfig
+
+DEFAULT_CONFIG = Path(__file__).resolve().parent.parent / "configs" / "default.yaml"
+
+
+def _is_loopback(host: str) -> bool:
+    if host == "localhost":
+        return True
+    try:
+        return ipaddress.ip_address(host).is_loopback
+    except ValueError:
+        return False
+
+
+class _Strict(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+
+class ServerConfig(_Strict):
+    host: str = Field(default="127.0.0.1", description="address to bind; loopback unless you add a token")
+    port: int = Field(default=8765, ge=0, le=65535, description="0 picks a free port")
+    auth_token: str | None = Field(default=None, min_length=8, description="clients must send it in hello")
+    insecure: bool = Field(default=False, description="allow a non-loopback bind without a token")
+    tls_cert: Path | None = Field(default=None, description="PEM certificate; with tls_key serves wss://")
+    tls_key: Path | None = None
+    max_message_bytes: int = Field(default=64 * 1024, ge=1024, description="larger messages are refused")
+    max_rate_hz: float = Field(default=400.0, gt=0, description="sustained messages/s per connection")
+    max_observers: int = Field(default=4, ge=0)
+    hello_timeout_s: float = Field(default=10.0, gt=0, description="connections that stay silent are closed")
+
+    @model_validator(mode="after")
+    def _check_security(self) -> ServerConfig:
+        if (self.tls_cert is None) != (self.tls_key is None):
+            raise ValueError("tls_cert and tls_key go together: set both or neither")
+        if not _is_loopback(self.host) and self.auth_token is None and not self.insecure:
+            raise ValueError(
+                f"binding {self.host} exposes the robot to the network: set server.auth_token "
+                "(and give it to the headset) or pass --insecure"
+            )
+        return self
+
+
+class WindowConfig(_Strict):
+    frames: int = Field(default=30, ge=2, description="T, frames per model window")
+    seconds: float = Field(default=0.5, gt=0, description="time the window spans")
+    max_gap_s: float = Field(default=0.1, gt=0, description="longer tracking gaps make the window not ready")
+
+
+class RecordingConfig(_Strict):
+    enabled: bool = True
+    dir: Path = Field(default=Path("recordings"), description="one MCAP file per controller session")
+    flush_interval_s: float = Field(default=0.5, gt=0, le=1.0)
+
+
+class CalibrationConfig(_Strict):
+    """Headset world -> robot base: see ahead.core.frames for the composition."""
+
+    translation: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    rotation: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 1.0)
+
+
+class AheadConfig(_Strict):
+    server: ServerConfig = Field(default_factory=ServerConfig)
+    window: WindowConfig = Field(default_factory=WindowConfig)
+    scene: Path | None = Field(default=None, description="scene file (.yaml, .json, or a .mcap recording)")
+    intent: dict[str, Any] = Field(default_factory=lambda: {"type": "nearest"})
+    robot: dict[str, Any] | None = None
+    recording: RecordingConfig = Field(default_factory=RecordingConfig)
+    calibration: CalibrationConfig = Field(default_factory=CalibrationConfig)
+
+    def intent_config(self) -> PluginConfig:
+        return INTENT.config(self.intent, "intent")
+
+    def robot_config(self) -> PluginConfig | None:
+        return None if self.robot is None else ROBOT.config(self.robot, "robot")
+
+
+def load_config(path: Path | None = None, overrides: dict[str, Any] | None = None) -> AheadConfig:
+    """Read ``path`` (default configs/default.yaml if present), apply dotted ``overrides``, validate.
+
+    Plugin blocks are validated too, so every config mistake surfaces here, before anything starts.
+    """
+    data: dict[str, Any] = {}
+    source = path if path is not None else (DEFAULT_CONFIG if DEFAULT_CONFIG.exists() else None)
+    if source is not None:
+        try:
+            loaded = yaml.safe_load(Path(source).read_text()) or {}
+        except FileNotFoundError:
+            raise ConfigError(f"config file {source} does not exist") from None
+        except yaml.YAMLError as exc:
+            raise ConfigError(f"config file {source} is not valid YAML: {exc}") from None
+        if not isinstance(loaded, dict):
+            raise ConfigError(f"config file {source} must hold a mapping at the top level")
+        data = loaded
+        base = Path(source).resolve().parent
+        if isinstance(data.get("scene"), str) and not Path(data["scene"]).is_absolute():
+            # Relative scene paths in a file are relative to that file, not to the cwd.
+            candidate = base / data["scene"]
+            data["scene"] = str(candidate if candidate.exists() else Path(data["scene"]))
+    for dotted, value in (overrides or {}).items():
+        _set(data, dotted, value)
+    try:
+        config = AheadConfig.model_validate(data)
+    except ValidationError as exc:
+        raise ConfigError(_describe(exc, source, bool(overrides))) from None
+    config.intent_config()
+    config.robot_config()
+    return config
+
+
+def _set(data: dict[str, Any], dotted: str, value: Any) -> None:
+    keys = dotted.split(".")
+    node = data
+    for key in keys[:-1]:
+        child = node.get(key)
+        if not isinstance(child, dict):
+            child = {}
+            node[key] = child
+        node = child
+    node[keys[-1]] = value
+
+
+def _describe(exc: ValidationError, source: Path | None, flags: bool) -> str:
+    where = " from " + " and ".join(
+        ([str(source)] if source else []) + (["command-line flags"] if flags else [])
+    )
+    where = "" if where == " from " else where
+    parts = [
+        f"{'.'.join(str(p) for p in err['loc']) or '$'}: {err['msg']}"
+        for err in exc.errors(include_url=False)
+    ]
+    return f"invalid config{where}: " + "; ".join(parts)

@@ -1,0 +1,72 @@
+"""Values that flow through the pipeline. Every stage passes on what it does not handle.
+
+``received_ns`` is the ``time.perf_counter_ns()`` at which the originating message arrived; it rides
+along so the end of the pipeline can measure frame-to-output latency.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from ahead.core.resampler import Hold, Sample, Window
+from ahead.core.scene import Scene
+from ahead.core.transform import Features
+from ahead.protocol.messages import Event, Intent, Select
+
+
+@dataclass(frozen=True, slots=True)
+class SessionStarted:
+    session_id: str
+    mirror: bool  # left-handed operator: mirror into the right-hand convention
+
+
+@dataclass(frozen=True, slots=True)
+class SessionEnded:
+    session_id: str
+
+
+@dataclass(frozen=True, slots=True)
+class SceneChanged:
+    scene: Scene
+
+
+@dataclass(frozen=True, slots=True)
+class FrameIn:
+    sample: Sample
+    received_ns: int
+
+
+@dataclass(frozen=True, slots=True)
+class EventIn:
+    event: Event
+    received_ns: int
+
+
+@dataclass(frozen=True, slots=True)
+class SelectIn:
+    select: Select
+    received_ns: int
+
+
+@dataclass(frozen=True, slots=True)
+class WindowReady:
+    window: Window
+    received_ns: int
+
+
+@dataclass(frozen=True, slots=True)
+class WindowHeld:
+    hold: Hold
+    received_ns: int
+
+
+@dataclass(frozen=True, slots=True)
+class FeaturesReady:
+    features: Features
+    received_ns: int
+
+
+@dataclass(frozen=True, slots=True)
+class IntentOut:
+    message: Intent
+    received_ns: int

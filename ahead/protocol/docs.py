@@ -1,0 +1,326 @@
+"""Render docs/protocol.md and docs/protocol.schema.json from the pydantic models.
+
+The prose around the tables is here too, so that code and document change in one commit; a test
+checks that the committed files match what this module writes.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import Any
+
+from pydantic import BaseModel, TypeAdapter
+
+from ahead.core import frames
+from ahead.core.hand import EDGES21, JOINTS21, OPENXR_JOINTS
+from ahead.protocol.messages import (
+    MAX_ABS_POSITION_M,
+    PROTOCOL_VERSION,
+    ClientMessage,
+    ControllerMsg,
+    Error,
+    Event,
+    Frame,
+    Gripper,
+    Hello,
+    Intent,
+    Pose,
+    RobotMsg,
+    SceneMsg,
+    SceneObject,
+    SceneSlot,
+    Select,
+    ServerMessage,
+    Welcome,
+    WindowSpec,
+)
+
+ERROR_CODES: dict[str, str] = {
+    "bad_json": "the text is not JSON",
+    "not_object": "the JSON is not an object",
+    "missing_type": "the object has no `type`",
+    "unknown_type": "`type` is not one of the client messages",
+    "invalid_field": "a field is missing, misspelt, of the wrong type or out of range (NaN, inf, "
+    f"|position| > {MAX_ABS_POSITION_M:g} m, not 26 joints, non-unit quaternion...)",
+    "too_large": "the message is longer than `max_message_bytes` (see `welcome`)",
+    "rate_limited": "more messages per second than `max_rate_hz` (see `welcome`)",
+    "hello_required": "a message other than `hello` arrived before the hello",
+    "duplicate_hello": "a second `hello` on the same connection",
+    "unsupported_version": "**fatal** - the client's protocol major version is not the server's",
+    "auth_failed": "**fatal** - the server needs an `auth_token` and this one is missing or wrong",
+    "controller_busy": "**fatal** - another client already controls the robot; connect as `observer`",
+    "observers_full": "**fatal** - the server's observer limit is reached",
+    "observer_read_only": "an observer sent a frame, event or select",
+    "hello_timeout": "**fatal** - no hello within 10 s of connecting",
+    "timestamp_backwards": "a `frame` (or `event`/`select`) is older than the previous one of its kind",
+    "unknown_object": "an `object_id` or `id` that the scene does not contain",
+    "unknown_slot": "a `slot_id` or `id` that the scene does not contain",
+    "invalid_event": "an event that contradicts the state (grasp while holding, release of another object)",
+}
+
+
+def _examples() -> list[BaseModel]:
+    head = Pose(position=(0.0, 0.45, -0.65), rotation=(0.0, 0.0, 0.0, 1.0))
+    joints = [(0.12, 0.12, -0.42)] * 26
+    return [
+        Hello(protocol=PROTOCOL_VERSION, client="my-quest-app 0.3", tracking_hz=60, auth_token=None),
+        Frame(t=1234.5678, joints=joints, head=head),
+        Event(t=1235.9, kind="grasp", object_id="red_box"),
+        Event(t=1237.2, kind="slot_entry", slot_id="slot_3"),
+        Select(t=1236.0, target="object", id="red_box", action="select"),
+        Welcome(
+            protocol=PROTOCOL_VERSION,
+            server="ahead 0.1.0",
+            session_id="3f9c0a1b2c4d",
+            role="controller",
+            window=WindowSpec(frames=30, seconds=0.5),
+            intent="nearest",
+            robot=None,
+            max_message_bytes=65536,
+            max_rate_hz=400.0,
+        ),
+        SceneMsg(
+            objects=[
+                SceneObject(
+                    id="red_box", position=(-0.3, 0.04, -0.1), rotation=(0, 0, 0, 1), size=(0.05, 0.08, 0.05)
+                )
+            ],
+            slots=[SceneSlot(id="slot_3", centre=(0.0, 0.2, 0.375), radius=0.15)],
+        ),
+        Intent(
+            t=1234.5678,
+            phase="object",
+            ready=True,
+            candidates=["red_box", "blue_box"],
+            probs=[0.83, 0.17],
+            top1="red_box",
+            plugin="nearest",
+        ),
+        Intent(
+            t=1234.0,
+            phase="object",
+            ready=False,
+            hold_reason="warming_up",
+            candidates=["red_box", "blue_box"],
+            probs=[],
+            top1=None,
+            plugin="nearest",
+        ),
+        ControllerMsg(
+            t=1235.1,
+            phase="object",
+            state="preview",
+            target_id=None,
+            target=(-0.25, 0.3, -0.05),
+            reason="palm within d_top3 of red_box",
+        ),
+        RobotMsg(
+            t=17.25,
+            joints=(0.0, -1.57, 1.57, -1.57, -1.57, 0.0),
+            tcp=Pose(position=(-0.25, 0.3, -0.05), rotation=(1, 0, 0, 0)),
+            gripper=Gripper(width_m=0.085, holding=False),
+        ),
+        Error(
+            code="invalid_field",
+            message="joints: List should have at least 26 items after validation, not 25",
+            field="joints",
+            seq=17,
+        ),
+    ]
+
+
+def _type_str(prop: dict[str, Any], defs: dict[str, Any]) -> str:
+    if "$ref" in prop:
+        return f"[{prop['$ref'].split('/')[-1]}](#{prop['$ref'].split('/')[-1].lower()})"
+    if "anyOf" in prop:
+        return " or ".join(_type_str(p, defs) for p in prop["anyOf"])
+    if "const" in prop:
+        return f'`"{prop["const"]}"`'
+    if "enum" in prop:
+        return " \\| ".join(f'`"{v}"`' for v in prop["enum"])
+    kind = prop.get("type", "any")
+    if kind == "array":
+        if "prefixItems" in prop:
+            inner = ", ".join(_type_str(p, defs) for p in prop["prefixItems"])
+            return f"[{inner}]"
+        n = ""
+        if prop.get("minItems") is not None and prop.get("minItems") == prop.get("maxItems"):
+            n = f"{prop['minItems']} x "
+        return f"array of {n}{_type_str(prop.get('items', {}), defs)}"
+    bounds = []
+    for key, sym in (
+        ("minimum", ">="),
+        ("exclusiveMinimum", ">"),
+        ("maximum", "<="),
+        ("exclusiveMaximum", "<"),
+    ):
+        if key in prop:
+            bounds.append(f"{sym} {prop[key]:g}")
+    if "pattern" in prop:
+        bounds.append(f"matching `{prop['pattern']}`")
+    if "maxLength" in prop:
+        bounds.append(f"<= {prop['maxLength']} chars")
+    return str(kind) + (f" ({', '.join(bounds)})" if bounds else "")
+
+
+def _table(model: type[BaseModel]) -> str:
+    schema = model.model_json_schema(mode="serialization")
+    defs = schema.get("$defs", {})
+    required = set(model.model_json_schema(mode="validation").get("required", []))
+    rows = ["| field | type | required | description |", "|---|---|---|---|"]
+    for name, prop in schema["properties"].items():
+        info = model.model_fields[name]
+        desc = info.description or ""
+        if not info.is_required() and info.default is not None and name != "type":
+            desc += f" (default `{json.dumps(info.default)}`)"
+        req = "yes" if name in required or name == "type" else "no"
+        rows.append(f"| `{name}` | {_type_str(prop, defs)} | {req} | {desc.strip()} |")
+    return "\n".join(rows)
+
+
+def _section(model: type[BaseModel], examples: list[BaseModel], title: str | None = None) -> str:
+    name = title or model.__name__
+    parts = [f"### {name}", "", (model.__doc__ or "").strip(), "", _table(model), ""]
+    for ex in (e for e in examples if type(e) is model):
+        parts += [
+            "```json",
+            ex.model_dump_json(exclude_none=isinstance(ex, (Hello, Frame, Event, Select))),
+            "```",
+            "",
+        ]
+    return "\n".join(parts)
+
+
+def render_markdown() -> str:
+    ex = _examples()
+    joint_rows = "\n".join(
+        f"| {i} | `{n}` | {JOINTS21.index(i) if i in JOINTS21 else 'dropped'} |"
+        for i, n in enumerate(OPENXR_JOINTS)
+    )
+    edges = ", ".join(f"{a}-{b}" for a, b in EDGES21)
+    error_rows = "\n".join(f"| `{c}` | {d} |" for c, d in ERROR_CODES.items())
+    return f"""<!-- Generated by `ahead protocol-docs` from ahead/protocol/messages.py; do not edit. -->
+# AHEAD headset protocol {PROTOCOL_VERSION}
+
+This document is enough to write a client (a Unity app on a Quest 3, a WebXR page, a simulator) for the
+AHEAD server. The JSON Schema of every message is in [protocol.schema.json](protocol.schema.json).
+
+## Transport
+
+- One WebSocket connection per client: `ws://HOST:8765` by default, `wss://` when the server has a TLS
+  certificate (a Quest's browser needs `wss://` for WebXR). The server binds 127.0.0.1 unless configured.
+- Every message is a UTF-8 JSON object in one text frame, with a `type` field naming it.
+- Per-message compression is off (it costs latency on every frame).
+
+## Session flow
+
+1. The client connects and sends `hello` within 10 s. Nothing else is accepted before it.
+2. The server answers `welcome` (protocol version, session id, role, window, limits) and `scene`.
+3. A **controller** streams `frame` messages at its tracking rate (30-120 Hz; 60 Hz nominal) and sends
+   `event` (grasp, release, slot_entry) and `select` messages as they happen. For every frame the server
+   sends one `intent`. With a robot configured, `controller` and `robot` messages follow as they occur.
+4. An **observer** (a second headset, a dashboard) receives everything the controller receives and may
+   not send frames, events or selections. There is at most one controller per server.
+5. Either side closes the connection to end the session. The server records every controller session.
+
+## Versions
+
+`hello.protocol` is `"MAJOR.MINOR"`. The server speaks `{PROTOCOL_VERSION}`. A different major version is
+refused with a fatal `unsupported_version` error. A newer minor version of the same major is accepted;
+minor versions only add optional fields, and the server's `welcome.protocol` tells which it speaks.
+
+## Units and frames
+
+- SI units: metres, seconds, radians. Quaternions are `[x, y, z, w]` and must be unit length (norms
+  within 10% of 1 are renormalised; others are refused).
+- Time `t` is the headset's own monotonic clock in seconds (e.g. Unity's `Time.realtimeSinceStartupAsDouble`).
+  The server never compares it with its own clock, only frame with frame: it must not go backwards.
+- Positions and orientations are in the **headset world frame**, Unity's convention: left-handed,
+  x right, y up, z forward, metres; the operator stands at the near edge of the table facing +z, the
+  table top is y = 0. Head-forward is the head rotation applied to +z.
+- The robot base frame is right-handed with z up. The server maps world to base with a configured
+  calibration (`calibration.translation`, `calibration.rotation` in the config):
+
+{_indent(frames.__doc__ or "")}
+
+## Hand joints
+
+`frame.joints` holds the 26 OpenXR (`XR_EXT_hand_tracking`) joints of the right hand, in this order
+(Meta's `XRHand_*` / `OVRSkeleton` use the same). WebXR's 25 joints are this order without the palm:
+WebXR index i is OpenXR index i+1, and the palm can be sent as the midpoint of the wrist and the middle
+proximal joint. The intent model uses the 21 joints without metacarpals (third column), with the graph
+edges (model indices) {edges}. A left-handed operator sends its left hand with `hello.handedness = "left"`;
+the server mirrors it into the right-hand convention.
+
+| OpenXR index | joint | model index |
+|---|---|---|
+{joint_rows}
+
+## Client to server
+
+{_section(Hello, ex)}
+{_section(Frame, ex)}
+{_section(Pose, ex)}
+{_section(Event, ex)}
+`grasp` and `release` carry the `object_id` that the grasp callback (Meta's TouchHandGrab) reports;
+the id is the scene's object id. `slot_entry` fires when the held object enters a slot's sphere.
+After `grasp`, intents switch from objects to slots; after `release`, back to objects.
+
+{_section(Select, ex)}
+## Server to client
+
+{_section(Welcome, ex)}
+{_section(WindowSpec, ex)}
+{_section(SceneMsg, ex, "Scene")}
+{_section(SceneObject, ex)}
+{_section(SceneSlot, ex)}
+{_section(Intent, ex)}
+{_section(ControllerMsg, ex, "Controller")}
+{_section(RobotMsg, ex, "Robot")}
+{_section(Gripper, ex)}
+{_section(Error, ex)}
+## Errors
+
+A message that breaks the protocol is answered with an `error` and dropped; the connection stays open
+unless the error is fatal, in which case the server closes it with WebSocket code 1008 and the error
+code as the reason. `field` is a dotted path into the refused message (`joints.25.1` is the y of the
+26th joint; `$` is the whole message), and `seq` echoes the refused message's `seq`, if it had one.
+
+| code | meaning |
+|---|---|
+{error_rows}
+"""
+
+
+def _indent(text: str) -> str:
+    return "\n".join(("    " + line if line.strip() else "") for line in text.strip("\n").splitlines())
+
+
+def render_schema() -> str:
+    client = TypeAdapter(ClientMessage).json_schema(mode="validation")
+    server = TypeAdapter(ServerMessage).json_schema(mode="serialization")
+    defs = {**client.pop("$defs", {}), **server.pop("$defs", {})}
+    schema = {
+        "$schema": "https://json-schema.org/draft/2020-12/schema",
+        "title": f"AHEAD headset protocol {PROTOCOL_VERSION}",
+        "description": "Each WebSocket text frame is one message: a client message (to the server) or a "
+        "server message (to the client). See protocol.md.",
+        "$defs": {**defs, "ClientMessage": client, "ServerMessage": server},
+        "oneOf": [{"$ref": "#/$defs/ClientMessage"}, {"$ref": "#/$defs/ServerMessage"}],
+    }
+    return json.dumps(schema, indent=2, sort_keys=False) + "\n"
+
+
+def write_docs(out: Path, *, check: bool = False) -> int:
+    files = {out / "protocol.md": render_markdown(), out / "protocol.schema.json": render_schema()}
+    stale = [p for p, text in files.items() if not p.exists() or p.read_text() != text]
+    if check:
+        for p in stale:
+            print(f"{p} is out of date: run `ahead protocol-docs`")
+        return 1 if stale else 0
+    out.mkdir(parents=True, exist_ok=True)
+    for p, text in files.items():
+        p.write_text(text)
+        print(f"wrote {p}")
+    return 0

@@ -1,0 +1,249 @@
+"""Headset protocol v1 messages.
+
+Every message is one JSON object in one WebSocket text frame, with a ``type`` field that names it.
+Units are SI: metres, seconds, radians. Positions and orientations are in the headset's world frame
+(Unity: left-handed, x right, y up, z forward, the operator facing +z) unless a field says otherwise.
+Quaternions are ``[x, y, z, w]``. The robot base frame is reached through the configured calibration
+(see ``ahead.core.frames``).
+
+Client messages forbid unknown fields, so a typo is an error rather than a silent default.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Annotated, Literal
+
+from pydantic import AfterValidator, BaseModel, ConfigDict, Field
+
+PROTOCOL_VERSION = "1.0"
+PROTOCOL_MAJOR = 1
+PROTOCOL_MINOR = 0
+
+# Bounds that no real headset produces: a value outside them is a bug on the client, not motion.
+MAX_ABS_POSITION_M = 10.0
+MAX_TIMESTAMP_S = 1e7  # ~116 days of headset uptime
+
+Coordinate = Annotated[
+    float,
+    Field(ge=-MAX_ABS_POSITION_M, le=MAX_ABS_POSITION_M, allow_inf_nan=False),
+]
+Vec3 = Annotated[tuple[Coordinate, Coordinate, Coordinate], Field(description="[x, y, z] in metres")]
+QuatComponent = Annotated[float, Field(ge=-1.1, le=1.1, allow_inf_nan=False)]
+Timestamp = Annotated[
+    float,
+    Field(ge=0.0, le=MAX_TIMESTAMP_S, allow_inf_nan=False, description="headset clock, seconds"),
+]
+Identifier = Annotated[str, Field(min_length=1, max_length=64, pattern=r"^[A-Za-z0-9_.:\-]+$")]
+
+
+def _unit_quaternion(q: tuple[float, float, float, float]) -> tuple[float, float, float, float]:
+    norm = math.sqrt(sum(c * c for c in q))
+    if not 0.9 <= norm <= 1.1:
+        raise ValueError(f"quaternion norm is {norm:.3f}; send a unit quaternion [x, y, z, w]")
+    return (q[0] / norm, q[1] / norm, q[2] / norm, q[3] / norm)
+
+
+Quaternion = Annotated[
+    tuple[QuatComponent, QuatComponent, QuatComponent, QuatComponent],
+    AfterValidator(_unit_quaternion),
+    Field(description="unit quaternion [x, y, z, w]; norms within 10% of 1 are renormalised"),
+]
+
+
+class _Message(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+
+class _ClientMessage(_Message):
+    seq: int | None = Field(
+        default=None,
+        ge=0,
+        description="optional client sequence number, echoed in any error about this message",
+    )
+
+
+class Pose(_Message):
+    position: Vec3
+    rotation: Quaternion
+
+
+# --------------------------------------------------------------------------- client -> server
+
+
+class Hello(_ClientMessage):
+    """First message of every connection. Nothing else is accepted before it."""
+
+    type: Literal["hello"] = "hello"
+    protocol: str = Field(
+        pattern=r"^\d+\.\d+$",
+        description='protocol version "MAJOR.MINOR" the client speaks; the server refuses another major',
+        examples=["1.0"],
+    )
+    client: str = Field(min_length=1, max_length=64, description="client name and version, for logs")
+    tracking_hz: float = Field(
+        gt=0, le=1000, allow_inf_nan=False, description="nominal hand tracking rate of the client"
+    )
+    auth_token: str | None = Field(
+        default=None, max_length=256, description="required when the server is configured with a token"
+    )
+    role: Literal["controller", "observer"] = Field(
+        default="controller",
+        description="one controller drives the robot; observers only receive (e.g. a second headset)",
+    )
+    handedness: Literal["right", "left"] = Field(
+        default="right",
+        description="the tracked hand; a left hand is mirrored into the right-hand convention",
+    )
+
+
+class Frame(_ClientMessage):
+    """One tracking sample of the hand and head, nominally 60 Hz (30-120 Hz accepted)."""
+
+    type: Literal["frame"] = "frame"
+    t: Timestamp
+    joints: list[Vec3] = Field(
+        min_length=26,
+        max_length=26,
+        description="the 26 OpenXR hand joints in XR_EXT_hand_tracking order (palm, wrist, thumb x4, "
+        "index x5, middle x5, ring x5, little x5), world positions in metres",
+    )
+    tracked: bool = Field(default=True, description="false when the hand is not tracked this frame")
+    joint_tracked: list[bool] | None = Field(
+        default=None,
+        min_length=26,
+        max_length=26,
+        description="optional per-joint tracked flags in the same order as `joints`",
+    )
+    head: Pose
+
+
+class Event(_ClientMessage):
+    """A discrete interaction event, as the headset's TouchHandGrab callbacks report it."""
+
+    type: Literal["event"] = "event"
+    t: Timestamp
+    kind: Literal["grasp", "release", "slot_entry"]
+    object_id: Identifier | None = Field(
+        default=None, description="the grasped or released object (required for grasp and release)"
+    )
+    slot_id: Identifier | None = Field(
+        default=None, description="the slot the held object entered (required for slot_entry)"
+    )
+
+
+class Select(_ClientMessage):
+    """An explicit UI selection (the UI baseline of the user study)."""
+
+    type: Literal["select"] = "select"
+    t: Timestamp
+    target: Literal["object", "slot"]
+    id: Identifier
+    action: Literal["select", "execute"] = Field(
+        default="select", description="select a target, or execute (grasp/release) the selected one"
+    )
+
+
+ClientMessage = Annotated[Hello | Frame | Event | Select, Field(discriminator="type")]
+CLIENT_TYPES = ("hello", "frame", "event", "select")
+
+
+# --------------------------------------------------------------------------- server -> client
+
+
+class WindowSpec(_Message):
+    frames: int = Field(description="T, frames per model window")
+    seconds: float = Field(description="time the window spans")
+
+
+class Welcome(_Message):
+    """Reply to an accepted hello."""
+
+    type: Literal["welcome"] = "welcome"
+    protocol: str = Field(description="the server's protocol version; same major as the client's")
+    server: str
+    session_id: str
+    role: Literal["controller", "observer"]
+    window: WindowSpec
+    intent: str = Field(description="the intent plugin serving this session")
+    robot: str | None = Field(description="the robot plugin, or null when the server runs without a robot")
+    max_message_bytes: int
+    max_rate_hz: float = Field(description="sustained message rate above which messages are dropped")
+
+
+class SceneObject(_Message):
+    id: Identifier
+    position: Vec3 = Field(description="box centre")
+    rotation: Quaternion
+    size: tuple[float, float, float] = Field(description="box extents along its own x, y, z, metres")
+
+
+class SceneSlot(_Message):
+    id: Identifier
+    centre: Vec3
+    radius: float = Field(gt=0)
+
+
+class SceneMsg(_Message):
+    """The objects (cuboids) and slots (spheres), sent after welcome and whenever they change."""
+
+    type: Literal["scene"] = "scene"
+    objects: list[SceneObject] = Field(max_length=10)
+    slots: list[SceneSlot] = Field(max_length=10)
+
+
+class Intent(_Message):
+    """The current prediction, sent for every frame once the client is in a session."""
+
+    type: Literal["intent"] = "intent"
+    t: float = Field(description="headset time of the frame this prediction is for")
+    phase: Literal["object", "slot"] = Field(description="object before a grasp event, slot until release")
+    ready: bool = Field(description="false while the window is not ready; then probabilities are empty")
+    hold_reason: str | None = Field(default=None, description="why not ready: warming_up, gap, untracked")
+    candidates: list[str] = Field(description="candidate ids, in scene order")
+    probs: list[float] = Field(description="probability of each candidate, summing to 1")
+    top1: str | None = Field(description="the most probable candidate")
+    plugin: str
+
+
+class ControllerMsg(_Message):
+    """A preview/commit state machine transition (emitted only when a robot plugin is configured)."""
+
+    type: Literal["controller"] = "controller"
+    t: float
+    phase: Literal["object", "slot"]
+    state: str
+    target_id: str | None
+    target: Vec3 | None = Field(description="Cartesian goal in the headset world frame")
+    reason: str
+
+
+class Gripper(_Message):
+    width_m: float = Field(description="finger opening, 0 to 0.085 m for a Robotiq 2F-85")
+    holding: bool
+
+
+class RobotMsg(_Message):
+    """Robot state for the digital twin (emitted only when a robot plugin is configured)."""
+
+    type: Literal["robot"] = "robot"
+    t: float = Field(description="server clock, seconds")
+    joints: tuple[float, float, float, float, float, float] = Field(description="joint angles, radians")
+    tcp: Pose = Field(description="tool centre point in the headset world frame")
+    gripper: Gripper
+
+
+class Error(_Message):
+    """A refused message. Unless ``fatal``, the message is dropped and the connection stays open."""
+
+    type: Literal["error"] = "error"
+    code: str = Field(description="stable machine-readable code, see the table in the protocol document")
+    message: str = Field(description="what was wrong and how to fix it")
+    field: str = Field(description='dotted path of the offending field, "$" for the whole message')
+    seq: int | None = Field(default=None, description="the seq of the refused message, if it had one")
+    fatal: bool = Field(default=False, description="true when the server closes the connection after this")
+
+
+ServerMessage = Annotated[
+    Welcome | SceneMsg | Intent | ControllerMsg | RobotMsg | Error, Field(discriminator="type")
+]

@@ -1,0 +1,1 @@
+"""Motion sources that stand in for a person wearing the headset."""

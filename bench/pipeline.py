@@ -1,0 +1,192 @@
+"""Per-frame latency of the service, from a frame's arrival to its intent leaving the socket.
+
+The service (Nearest intent, recording on) runs in this process; a headset client runs in a separate
+process and streams scripted frames at 60, 90 and 120 Hz over a real WebSocket on 127.0.0.1. The
+service timestamps each frame on arrival and each intent after it is handed to the socket.
+
+Baseline, measured in the same run: the same per-frame work called directly (decode, resample,
+transform, Nearest, encode), without asyncio, queues, sockets or recording. The ratio shows what the
+service glue costs on top of the computation.
+
+    python bench/pipeline.py [--seconds 10] [--out bench/results/pipeline.json]
+
+Target (issue 2): p99 < 1 ms on this 2-core machine, and no frame without its intent at 120 Hz.
+"""
+
+from __future__ import annotations
+
+import argparse
+import asyncio
+import json
+import platform
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT))
+
+from ahead.config import load_config  # noqa: E402
+from ahead.protocol.messages import Frame  # noqa: E402
+from ahead.scene_io import load_scene  # noqa: E402
+from ahead.synth.scripted import scripted_trials  # noqa: E402
+
+SCENE = ROOT / "configs" / "scenes" / "tabletop.yaml"
+
+
+def frames_at(rate: float, seconds: float) -> list[Frame]:
+    scene = load_scene(SCENE)
+    pairs = list(zip(scene.object_ids, scene.slot_ids, strict=True)) * 4
+    frames = [m for m in scripted_trials(scene, pairs, rate_hz=rate) if isinstance(m, Frame)]
+    return frames[: int(rate * seconds)]
+
+
+async def client_main(url: str, rate: float, seconds: float) -> None:
+    """Runs in the client process: stream frames at ``rate`` and count the intents that come back."""
+    from ahead.client import HeadsetClient
+
+    frames = frames_at(rate, seconds)
+    payloads = [f.model_dump_json(exclude_none=True) for f in frames]
+    async with HeadsetClient(url, client="bench", tracking_hz=rate) as client:
+        start = time.perf_counter()
+        for i, p in enumerate(payloads):
+            await asyncio.sleep(max(0.0, start + i / rate - time.perf_counter()))
+            await client.send(p)
+        try:
+            await client.wait_for_intents(len(payloads), timeout=5.0)
+        except TimeoutError:
+            pass
+    print(
+        json.dumps(
+            {
+                "sent": len(payloads),
+                "intents": len(client.received.intents),
+                "errors": len(client.received.errors),
+            }
+        )
+    )
+
+
+def baseline_us(frames: list[Frame]) -> np.ndarray:
+    """The per-frame computation alone, called directly: the same stages, no service around them."""
+    from ahead.core.resampler import Hold, Resampler
+    from ahead.core.transform import HeadCentric
+    from ahead.plugins import Phase
+    from ahead.protocol.codec import decode
+    from ahead.protocol.convert import frame_to_sample
+    from ahead.protocol.messages import Intent
+    from ahead_plugins.intent.nearest import NearestConfig, NearestIntent
+
+    scene = load_scene(SCENE)
+    payloads = [f.model_dump_json(exclude_none=True) for f in frames]
+    resampler, transform, plugin = Resampler(), HeadCentric(), NearestIntent(NearestConfig())
+    out = []
+    for p in payloads:
+        t0 = time.perf_counter_ns()
+        msg = decode(p)
+        assert isinstance(msg, Frame)
+        w = resampler.push(frame_to_sample(msg))
+        if not isinstance(w, Hold):
+            probs = plugin.predict(transform(w, scene), Phase.OBJECT)
+            Intent(
+                t=msg.t,
+                phase="object",
+                ready=True,
+                candidates=list(scene.object_ids),
+                probs=[float(x) for x in probs],
+                top1=scene.object_ids[int(np.argmax(probs))],
+                plugin="nearest",
+            ).model_dump_json()
+        out.append(time.perf_counter_ns() - t0)
+    return np.array(out) / 1e3
+
+
+async def run_rate(rate: float, seconds: float, record_dir: Path) -> dict[str, Any]:
+    from ahead.server import Service
+
+    config = load_config(
+        ROOT / "configs" / "default.yaml",
+        {"server.port": 0, "scene": str(SCENE), "recording.dir": str(record_dir)},
+    )
+    async with Service(config) as service:
+        proc = await asyncio.create_subprocess_exec(
+            sys.executable,
+            __file__,
+            "--client",
+            service.url,
+            "--rate",
+            str(rate),
+            "--seconds",
+            str(seconds),
+            stdout=subprocess.PIPE,
+            cwd=ROOT,
+        )
+        stdout, _ = await proc.communicate()
+        await service.pipeline.drain()
+        lat = np.array(service.latencies_ns) / 1e3
+    client = json.loads(stdout.decode().strip().splitlines()[-1])
+    warm = lat[int(rate) :] if len(lat) > 2 * rate else lat  # skip the first second (imports, JIT caches)
+    return {
+        "rate_hz": rate,
+        "frames_sent": client["sent"],
+        "intents_received": client["intents"],
+        "frames_without_intent": client["sent"] - client["intents"],
+        "errors": client["errors"],
+        "p50_us": round(float(np.percentile(warm, 50)), 1),
+        "p99_us": round(float(np.percentile(warm, 99)), 1),
+        "max_us": round(float(warm.max()), 1),
+    }
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--seconds", type=float, default=10.0, help="streaming time per rate")
+    ap.add_argument("--out", type=Path, default=ROOT / "bench" / "results" / "pipeline.json")
+    ap.add_argument("--client", help=argparse.SUPPRESS)
+    ap.add_argument("--rate", type=float, help=argparse.SUPPRESS)
+    args = ap.parse_args()
+    if args.client:
+        asyncio.run(client_main(args.client, args.rate, args.seconds))
+        return 0
+
+    base = baseline_us(frames_at(60.0, args.seconds))[60:]
+    base_p50, base_p99 = float(np.percentile(base, 50)), float(np.percentile(base, 99))
+    rows = []
+    with tempfile.TemporaryDirectory() as tmp:
+        for rate in (60.0, 90.0, 120.0):
+            rows.append(asyncio.run(run_rate(rate, args.seconds, Path(tmp))))
+    for r in rows:
+        r["p50_vs_baseline"] = round(r["p50_us"] / base_p50, 2)
+    result = {
+        "benchmark": "pipeline: frame received -> intent sent (nearest, recording on)",
+        "machine": f"{platform.machine()} {platform.processor() or ''} python {platform.python_version()}".strip(),
+        "seconds_per_rate": args.seconds,
+        "baseline_direct_compute": {"p50_us": round(base_p50, 1), "p99_us": round(base_p99, 1)},
+        "rates": rows,
+        "target": {"p99_us_below": 1000, "frames_without_intent_at_120hz": 0},
+        "meets_target": all(r["p99_us"] < 1000 for r in rows) and rows[-1]["frames_without_intent"] == 0,
+        "date": time.strftime("%Y-%m-%d %H:%M:%S"),
+    }
+    print(f"baseline (direct compute, no service): p50 {base_p50:.0f} us, p99 {base_p99:.0f} us")
+    print(f"{'rate':>6} {'sent':>6} {'lost':>5} {'p50 us':>8} {'p99 us':>8} {'max us':>8} {'p50/base':>9}")
+    for r in rows:
+        print(
+            f"{r['rate_hz']:>6.0f} {r['frames_sent']:>6} {r['frames_without_intent']:>5} {r['p50_us']:>8.0f} "
+            f"{r['p99_us']:>8.0f} {r['max_us']:>8.0f} {r['p50_vs_baseline']:>9.2f}"
+        )
+    print(
+        f"target p99 < 1000 us and nothing lost at 120 Hz: {'met' if result['meets_target'] else 'NOT met'}"
+    )
+    args.out.parent.mkdir(parents=True, exist_ok=True)
+    args.out.write_text(json.dumps(result, indent=2) + "\n")
+    print(f"wrote {args.out}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

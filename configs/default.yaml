@@ -1,0 +1,19 @@
+# AHEAD service defaults. Every key is optional; `ahead serve --help` lists the flags that override them.
+server:
+  host: 127.0.0.1        # loopback only; a LAN address needs auth_token (or --insecure)
+  port: 8765
+window:
+  frames: 30             # T (paper III-A.1)
+  seconds: 0.5
+  max_gap_s: 0.1
+scene: scenes/tabletop.yaml
+intent:
+  type: nearest          # the paper's Nearest baseline
+robot: null              # no robot plugin is built yet: the service predicts intent only
+recording:
+  enabled: true
+  dir: recordings
+  flush_interval_s: 0.5
+calibration:             # headset world -> robot base, see docs/protocol.md "Frames"
+  translation: [0.0, 0.0, 0.0]
+  rotation: [0.0, 0.0, 0.0, 1.0]

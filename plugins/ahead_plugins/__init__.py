@@ -1,0 +1,1 @@
+"""AHEAD's built-in plugins, registered through entry points in pyproject.toml."""

@@ -1,0 +1,152 @@
+"""The `ahead` command, in-process (``main(argv)``) and as a real process."""
+
+from __future__ import annotations
+
+import asyncio
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+from typing import Any
+
+import pytest
+
+from ahead import __version__
+from ahead.cli import main
+from ahead.client import HeadsetClient
+from ahead.protocol.messages import Frame
+from ahead.recording import Recorder, read_messages, summarize
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+def test_version(capsys: pytest.CaptureFixture[str]) -> None:
+    with pytest.raises(SystemExit) as exc:
+        main(["--version"])
+    assert exc.value.code == 0
+    assert capsys.readouterr().out.strip() == f"ahead {__version__}"
+
+
+@pytest.mark.parametrize("robot", ["sim", "ur10e"])
+def test_unbuilt_robot_is_a_clear_error(robot: str, capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["serve", "--robot", robot]) == 2
+    err = capsys.readouterr().err
+    assert f"robot plugin '{robot}' is not available yet" in err
+
+
+def test_unknown_intent_lists_the_known(capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["serve", "--intent", "psychic"]) == 2
+    assert "available: nearest" in capsys.readouterr().err
+
+
+def test_bad_set_flag(capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["serve", "--set", "window.frames"]) == 2
+    assert "KEY=VALUE" in capsys.readouterr().err
+
+
+def test_inspect(tmp_path: Path, capsys: pytest.CaptureFixture[str], trial_messages: Any) -> None:
+    path = tmp_path / "r.mcap"
+    with Recorder(path) as rec:
+        for m in trial_messages[:50]:
+            rec.write("/frame" if isinstance(m, Frame) else "/event", m)
+    assert main(["inspect", str(path)]) == 0
+    out = capsys.readouterr().out
+    assert "/frame" in out and "50" in out
+
+
+def test_inspect_missing_file(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["inspect", str(tmp_path / "nope.mcap")]) == 2
+    assert "error" in capsys.readouterr().err
+
+
+def test_protocol_docs_are_up_to_date(tmp_path: Path) -> None:
+    assert main(["protocol-docs", "--check", "--out", str(ROOT / "docs")]) == 0
+    assert main(["protocol-docs", "--out", str(tmp_path)]) == 0
+    assert (tmp_path / "protocol.md").read_text() == (ROOT / "docs" / "protocol.md").read_text()
+
+
+def test_demo_runs_end_to_end(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["demo", "--speed", "0", "--trials", "2", "--out", str(tmp_path)]) == 0
+    out = capsys.readouterr().out
+    assert "robot: none" in out
+    assert "identical to the recording" in out
+    assert len(list(tmp_path.glob("*.mcap"))) == 1
+
+
+def test_replay_serve(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["demo", "--speed", "0", "--trials", "1", "--out", str(tmp_path)]) == 0
+    recording = next(tmp_path.glob("*.mcap"))
+    capsys.readouterr()
+    assert main(["replay", str(recording), "--serve", "--speed", "0"]) == 0
+    assert "identical to the recording" in capsys.readouterr().out
+
+
+def _start_server(tmp_path: Path) -> tuple[subprocess.Popen[str], str]:
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "ahead", "serve", "--port", "0", "--record-dir", str(tmp_path)],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+        cwd=ROOT,
+        env={**os.environ, "PYTHONUNBUFFERED": "1"},
+    )
+    assert proc.stdout is not None
+    line = proc.stdout.readline()
+    if "serving on" not in line:
+        proc.kill()
+        _, err = proc.communicate()
+        raise AssertionError(f"server did not start: {line!r} {err}")
+    return proc, line.split("serving on ")[1].split()[0]
+
+
+async def _stream(url: str, frames: list[Frame], seconds: float, then: Any = None) -> None:
+    async with HeadsetClient(url) as client:
+        start = time.perf_counter()
+        for i, f in enumerate(frames):
+            await asyncio.sleep(max(0.0, start + i / 60 - time.perf_counter()))
+            await client.send(f)
+            if time.perf_counter() - start > seconds:
+                break
+        if then is not None:
+            then()  # while the session is still open
+
+
+def test_serve_stops_cleanly_on_sigterm(tmp_path: Path, trial_messages: Any) -> None:
+    proc, url = _start_server(tmp_path)
+    try:
+        frames = [m for m in trial_messages if isinstance(m, Frame)]
+        asyncio.run(_stream(url, frames, seconds=0.5))
+        time.sleep(0.2)
+    finally:
+        proc.send_signal(signal.SIGTERM)
+        _, err = proc.communicate(timeout=10)
+        assert proc.returncode == 0, err
+    (recording,) = tmp_path.glob("*.mcap")
+    assert summarize(recording).complete
+
+
+def test_sigkill_leaves_a_readable_recording(tmp_path: Path, trial_messages: Any) -> None:
+    proc, url = _start_server(tmp_path)
+    frames = [m for m in trial_messages if isinstance(m, Frame)]
+    killed_at = 0.0
+
+    def kill() -> None:
+        nonlocal killed_at
+        killed_at = time.time()
+        proc.send_signal(signal.SIGKILL)
+
+    try:
+        asyncio.run(_stream(url, frames, seconds=2.5, then=kill))
+    finally:
+        proc.kill()
+        proc.communicate(timeout=10)
+    (recording,) = tmp_path.glob("*.mcap")
+    summary = summarize(recording)
+    assert not summary.complete
+    frames_read = list(read_messages(recording, topics={"/frame"}))
+    assert frames_read, "nothing readable after SIGKILL"
+    # Everything the server received up to ~1 s before the kill is on disk.
+    assert killed_at - frames_read[-1].log_time_ns / 1e9 < 1.0
+    assert len(frames_read) >= 60

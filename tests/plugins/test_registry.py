@@ -1,0 +1,135 @@
+"""The plugin registry: entry points, contract checks, and errors that name what exists."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from typing import Literal
+
+import numpy as np
+import pytest
+from pydantic import ConfigDict
+
+from ahead.core.transform import Features
+from ahead.errors import ConfigError, PluginError, PluginNotAvailable
+from ahead.plugins import INTENT, ROBOT, IntentPlugin, Phase, PluginConfig, Registry, RobotPlugin
+
+
+class GoodConfig(PluginConfig):
+    type: Literal["good"] = "good"
+    gain: float = 1.0
+
+
+class Good(IntentPlugin):
+    name = "good"
+    Config = GoodConfig
+
+    def predict(self, features: Features, phase: Phase) -> np.ndarray:
+        return np.ones(1)
+
+
+def fresh() -> Registry[IntentPlugin]:
+    return Registry("intent", "ahead.test-no-such-group", IntentPlugin, planned={"later": "lands next month"})
+
+
+def test_builtin_nearest_is_found_through_its_entry_point() -> None:
+    assert "nearest" in INTENT.names()
+    assert INTENT.get("nearest").__module__ == "ahead_plugins.intent.nearest"
+
+
+def test_unknown_name_lists_the_known_ones() -> None:
+    with pytest.raises(PluginError, match=r"unknown intent plugin 'nope'; available: nearest"):
+        INTENT.get("nope")
+
+
+def test_planned_robot_plugins_are_not_available_yet() -> None:
+    for name in ("sim", "ur10e"):
+        with pytest.raises(PluginNotAvailable, match="not available yet"):
+            ROBOT.get(name)
+
+
+def test_register_and_config_validation() -> None:
+    reg = fresh()
+    reg.register("good", Good)
+    assert reg.names() == ["good"]
+    cfg = reg.config({"type": "good", "gain": 2.0}, "intent")
+    assert isinstance(reg.create(cfg), Good) and cfg.gain == 2.0  # type: ignore[attr-defined]
+    with pytest.raises(ConfigError, match=r"intent\.gian: Extra inputs are not permitted"):
+        reg.config({"type": "good", "gian": 2.0}, "intent")
+    with pytest.raises(ConfigError, match=r"intent\.type: .*not available yet"):
+        reg.config({"type": "later"}, "intent")
+    with pytest.raises(ConfigError, match=r"intent\.type: required"):
+        reg.config({}, "intent")
+
+
+def test_duplicates_are_refused() -> None:
+    reg = fresh()
+    reg.register("good", Good)
+    reg.register("good", Good)  # the same class again is harmless
+
+    class Other(Good):
+        pass
+
+    with pytest.raises(PluginError, match="both named 'good'"):
+        reg.register("good", Other)
+
+
+def test_contract_violations_are_named() -> None:
+    reg = fresh()
+
+    class NotAPlugin:
+        name = "x"
+
+    with pytest.raises(PluginError, match="must subclass"):
+        reg.register("x", NotAPlugin)  # type: ignore[arg-type]
+
+    class Abstract(IntentPlugin):
+        name = "abstract"
+        Config = GoodConfig
+
+    with pytest.raises(PluginError, match="does not implement predict"):
+        reg.register("abstract", Abstract)
+
+    class WrongName(Good):
+        name = "other"
+
+    with pytest.raises(PluginError, match="must set name = 'wrong'"):
+        reg.register("wrong", WrongName)
+
+    class LooseConfig(PluginConfig):
+        model_config = ConfigDict(extra="allow")
+        type: Literal["loose"] = "loose"
+
+    class Loose(Good):
+        name = "loose"
+        Config = LooseConfig
+
+    with pytest.raises(PluginError, match="forbid unknown keys"):
+        reg.register("loose", Loose)
+
+    class BadTypeConfig(PluginConfig):
+        type: str = "bad"
+
+    class BadType(Good):
+        name = "bad"
+        Config = BadTypeConfig
+
+    with pytest.raises(PluginError, match=r'Literal\["bad"\]'):
+        reg.register("bad", BadType)
+
+
+def test_robot_contract() -> None:
+    class FakeConfig(PluginConfig):
+        type: Literal["fake"] = "fake"
+
+    class Fake(RobotPlugin):
+        name = "fake"
+        Config = FakeConfig
+
+        async def start(self) -> None: ...
+        async def stop(self) -> None: ...
+        async def handle(self, item: object) -> Sequence[object]:
+            return ()
+
+    reg: Registry[RobotPlugin] = Registry("robot", "ahead.test-no-such-group", RobotPlugin)
+    reg.register("fake", Fake)
+    assert reg.names() == ["fake"]

@@ -1,0 +1,263 @@
+"""Wiring tests: a real service on 127.0.0.1 and the real `websockets` client."""
+
+from __future__ import annotations
+
+import asyncio
+import json
+import math
+from typing import Any
+
+import pytest
+from websockets.asyncio.client import connect
+from websockets.exceptions import ConnectionClosed
+
+from ahead.client import ClientError, HeadsetClient
+from ahead.protocol.messages import Frame
+
+pytestmark = pytest.mark.asyncio
+
+
+def frame_json(t: float, **changes: Any) -> dict[str, Any]:
+    msg: dict[str, Any] = {
+        "type": "frame",
+        "t": t,
+        "joints": [[0.1, 0.1, -0.4 + 0.001 * i] for i in range(26)],
+        "head": {"position": [0.0, 0.45, -0.65], "rotation": [0.0, 0.0, 0.0, 1.0]},
+    }
+    msg.update(changes)
+    return msg
+
+
+async def next_of(ws: Any, kind: str, timeout: float = 3.0) -> dict[str, Any]:
+    async with asyncio.timeout(timeout):
+        while True:
+            msg = json.loads(await ws.recv())
+            if msg["type"] == kind:
+                return dict(msg)
+
+
+async def open_raw(url: str, **hello: Any) -> Any:
+    ws = await connect(url)
+    await ws.send(
+        json.dumps({"type": "hello", "protocol": "1.0", "client": "test", "tracking_hz": 60, **hello})
+    )
+    return ws
+
+
+async def test_handshake_sends_welcome_then_scene(running_service: Any) -> None:
+    async with running_service() as service:
+        ws = await open_raw(service.url)
+        welcome = json.loads(await ws.recv())
+        scene = json.loads(await ws.recv())
+        await ws.close()
+    assert welcome["type"] == "welcome"
+    assert welcome["protocol"] == "1.0"
+    assert welcome["role"] == "controller"
+    assert welcome["window"] == {"frames": 30, "seconds": 0.5}
+    assert welcome["intent"] == "nearest"
+    assert welcome["robot"] is None
+    assert scene["type"] == "scene"
+    assert [o["id"] for o in scene["objects"]][:2] == ["red_box", "blue_box"]
+    assert len(scene["slots"]) == 6
+
+
+async def test_every_frame_gets_an_intent_and_the_nearest_wins(
+    running_service: Any, trial_messages: Any
+) -> None:
+    async with running_service() as service, HeadsetClient(service.url) as client:
+        await client.send_all(trial_messages)
+        frames = [m for m in trial_messages if isinstance(m, Frame)]
+        await client.wait_for_intents(len(frames))
+    intents = client.received.intents
+    assert [i["t"] for i in intents] == [f.t for f in frames]
+    assert intents[0]["ready"] is False and intents[0]["hold_reason"] == "warming_up"
+    ready = [i for i in intents if i["ready"]]
+    assert len(ready) > len(frames) - 40
+    assert all(math.isclose(sum(i["probs"]), 1.0, abs_tol=1e-5) for i in ready)
+    # Just before the grasp the palm is at the first object: Nearest must say so.
+    grasp_t = next(m.t for m in trial_messages if getattr(m, "kind", None) == "grasp")
+    before = [i for i in ready if i["t"] <= grasp_t][-1]
+    assert before["phase"] == "object" and before["top1"] == "red_box"
+    after = [i for i in ready if i["t"] > grasp_t + 0.05]
+    assert after and after[0]["phase"] == "slot"
+    assert client.received.errors == []
+
+
+BAD_MESSAGES: list[tuple[str, str, str]] = [
+    ("{not json", "bad_json", "$"),
+    ("[1, 2, 3]", "not_object", "$"),
+    ('{"t": 1.0}', "missing_type", "type"),
+    ('{"type": "teleport"}', "unknown_type", "type"),
+    (json.dumps(frame_json(5.0, joints=[[0, 0, 0]] * 25)), "invalid_field", "joints"),
+    (json.dumps(frame_json(5.0)).replace("0.45", "NaN", 1), "invalid_field", "head.position.1"),
+    (json.dumps(frame_json(5.0)).replace("0.45", "Infinity", 1), "invalid_field", "head.position.1"),
+    (json.dumps(frame_json(5.0, joints=[[0, 0, 0]] * 25 + [[0, 50.0, 0]])), "invalid_field", "joints.25.1"),
+    (
+        json.dumps(frame_json(5.0, head={"position": [0, 0, 0], "rotation": [0, 0, 0, 0.5]})),
+        "invalid_field",
+        "head.rotation",
+    ),
+    (json.dumps(frame_json(5.0, jionts=[])), "invalid_field", "jionts"),
+    (json.dumps(frame_json(-1.0)), "invalid_field", "t"),
+    (json.dumps(frame_json(0.5)), "timestamp_backwards", "t"),  # the connection already sent t = 1.0
+    (
+        json.dumps({"type": "event", "t": 2.0, "kind": "grasp", "object_id": "no_such_box"}),
+        "unknown_object",
+        "object_id",
+    ),
+    (
+        json.dumps({"type": "event", "t": 2.0, "kind": "release", "object_id": "red_box"}),
+        "invalid_event",
+        "object_id",
+    ),
+    (
+        json.dumps({"type": "hello", "protocol": "1.0", "client": "again", "tracking_hz": 60}),
+        "duplicate_hello",
+        "type",
+    ),
+    (json.dumps(frame_json(5.0, pad="x" * 70_000)), "too_large", "$"),
+]
+
+
+@pytest.mark.parametrize(
+    ("raw", "code", "field"), BAD_MESSAGES, ids=[c + ":" + f for _, c, f in BAD_MESSAGES]
+)
+async def test_bad_input_is_answered_and_the_connection_survives(
+    running_service: Any, raw: str, code: str, field: str
+) -> None:
+    async with running_service() as service:
+        ws = await open_raw(service.url)
+        await next_of(ws, "scene")
+        await ws.send(json.dumps({**frame_json(1.0), "seq": 1}))
+        await next_of(ws, "intent")
+        await ws.send(raw)
+        error = await next_of(ws, "error")
+        assert (error["code"], error["field"]) == (code, field), error
+        assert error["fatal"] is False
+        assert error["message"]
+        # Still alive: a valid frame after the bad one is served.
+        await ws.send(json.dumps(frame_json(6.0, seq=99)))
+        intent = await next_of(ws, "intent")
+        assert intent["t"] == 6.0
+        await ws.close()
+        assert service.pipeline.running
+
+
+async def test_error_echoes_seq(running_service: Any) -> None:
+    async with running_service() as service:
+        ws = await open_raw(service.url)
+        await next_of(ws, "scene")
+        await ws.send(json.dumps(frame_json(1.0, seq=41, joints=[])))
+        error = await next_of(ws, "error")
+        await ws.close()
+    assert error["seq"] == 41
+
+
+async def test_messages_before_hello_are_refused_not_fatal(running_service: Any) -> None:
+    async with running_service() as service:
+        ws = await connect(service.url)
+        await ws.send(json.dumps(frame_json(1.0)))
+        error = await next_of(ws, "error")
+        assert error["code"] == "hello_required"
+        await ws.send(json.dumps({"type": "hello", "protocol": "1.0", "client": "late", "tracking_hz": 60}))
+        assert (await next_of(ws, "welcome"))["role"] == "controller"
+        await ws.close()
+
+
+async def test_unknown_major_version_is_refused(running_service: Any) -> None:
+    async with running_service() as service:
+        ws = await open_raw(service.url, protocol="2.0")
+        error = await next_of(ws, "error")
+        assert error["code"] == "unsupported_version" and error["fatal"] is True
+        assert "1.0" in error["message"]
+        with pytest.raises(ConnectionClosed) as closed:
+            await ws.recv()
+    assert closed.value.rcvd is not None and closed.value.rcvd.code == 1008
+
+
+async def test_newer_minor_version_is_accepted(running_service: Any) -> None:
+    async with running_service() as service:
+        ws = await open_raw(service.url, protocol="1.7")
+        welcome = await next_of(ws, "welcome")
+        await ws.close()
+    assert welcome["protocol"] == "1.0"
+
+
+async def test_rate_limit_drops_the_excess_and_keeps_the_connection(running_service: Any) -> None:
+    async with running_service(server__max_rate_hz=20.0) as service:
+        ws = await open_raw(service.url)
+        await next_of(ws, "scene")
+        for i in range(60):  # burst allowance is max(10, rate) = 20 messages
+            await ws.send(json.dumps(frame_json(1.0 + i / 60)))
+        error = await next_of(ws, "error")
+        assert error["code"] == "rate_limited"
+        await asyncio.sleep(0.3)
+        await ws.send(json.dumps(frame_json(10.0)))
+        while (await next_of(ws, "intent"))["t"] != 10.0:
+            pass
+        await ws.close()
+
+
+async def test_second_controller_is_refused_and_an_observer_is_served(
+    running_service: Any, trial_messages: Any
+) -> None:
+    async with running_service() as service, HeadsetClient(service.url, client="first") as first:
+        with pytest.raises(ClientError, match="controller_busy"):
+            async with HeadsetClient(service.url, client="second"):
+                pass
+        async with HeadsetClient(service.url, client="watcher", role="observer") as observer:
+            assert observer.received.welcome is not None
+            assert observer.received.welcome["role"] == "observer"
+            await first.send_all(trial_messages[:40])
+            await first.wait_for_intents(40)
+            await observer.wait_for_intents(40)
+            await observer.send(json.dumps(frame_json(1.0)))
+            await asyncio.sleep(0.1)
+        assert [e["code"] for e in observer.received.errors] == ["observer_read_only"]
+        assert [i["t"] for i in observer.received.intents] == [i["t"] for i in first.received.intents]
+
+
+async def test_controller_slot_frees_when_it_disconnects(running_service: Any) -> None:
+    async with running_service() as service:
+        async with HeadsetClient(service.url, client="first"):
+            pass
+        await asyncio.sleep(0.05)
+        async with HeadsetClient(service.url, client="second") as second:
+            assert second.received.welcome is not None
+
+
+async def test_auth_token_is_required_when_configured(running_service: Any) -> None:
+    async with running_service(server__auth_token="s3cret-token") as service:
+        for token in (None, "wrong-token"):
+            ws = await open_raw(service.url, **({"auth_token": token} if token else {}))
+            error = await next_of(ws, "error")
+            assert (error["code"], error["field"], error["fatal"]) == ("auth_failed", "auth_token", True)
+            with pytest.raises(ConnectionClosed):
+                await ws.recv()
+        async with HeadsetClient(service.url, auth_token="s3cret-token") as ok:
+            assert ok.received.welcome is not None
+
+
+async def test_silent_connection_is_closed_after_hello_timeout(running_service: Any) -> None:
+    async with running_service(server__hello_timeout_s=0.2) as service:
+        ws = await connect(service.url)
+        error = await next_of(ws, "error")
+        assert error["code"] == "hello_timeout"
+        with pytest.raises(ConnectionClosed):
+            await ws.recv()
+
+
+async def test_left_handed_session_is_served(running_service: Any, trial_messages: Any) -> None:
+    """hello.handedness = left mirrors hand and scene together (exactly tested in tests/core), so a
+    distance-based plugin predicts the same as for the unmirrored session."""
+    frames = [m for m in trial_messages if isinstance(m, Frame)][:120]
+    got = {}
+    async with running_service() as service:
+        for hand in ("right", "left"):
+            async with HeadsetClient(service.url, handedness=hand) as client:
+                await client.send_all(frames)
+                await client.wait_for_intents(len(frames))
+            got[hand] = [(i["ready"], i["top1"]) for i in client.received.intents]
+            await asyncio.sleep(0.05)
+    assert got["left"] == got["right"]
+    assert sum(ready for ready, _ in got["left"]) > 80

@@ -1,0 +1,57 @@
+"""Config files and overrides: strict keys, plugin blocks, paths, security rules."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from ahead.config import load_config
+from ahead.errors import ConfigError
+
+ROOT = Path(__file__).resolve().parent.parent
+
+
+def test_default_config_loads_and_matches_the_paper() -> None:
+    cfg = load_config(ROOT / "configs" / "default.yaml")
+    assert (cfg.window.frames, cfg.window.seconds) == (30, 0.5)
+    assert cfg.server.host == "127.0.0.1"
+    assert cfg.intent == {"type": "nearest"}
+    assert cfg.robot is None
+    assert cfg.scene is not None and cfg.scene.exists()
+
+
+def test_unknown_key_is_an_error_naming_it(tmp_path: Path) -> None:
+    path = tmp_path / "c.yaml"
+    path.write_text("window:\n  frmes: 30\n")
+    with pytest.raises(ConfigError, match=r"window\.frmes: Extra inputs are not permitted"):
+        load_config(path)
+
+
+def test_overrides_win_over_the_file() -> None:
+    cfg = load_config(ROOT / "configs" / "default.yaml", {"window.max_gap_s": 0.2, "server.port": 9001})
+    assert cfg.window.max_gap_s == 0.2 and cfg.server.port == 9001
+
+
+def test_plugin_blocks_are_validated_by_the_plugin() -> None:
+    with pytest.raises(ConfigError, match=r"intent\.type: unknown intent plugin 'magic'; available: nearest"):
+        load_config(None, {"intent": {"type": "magic"}})
+    with pytest.raises(ConfigError, match=r"intent\.radius: Extra inputs"):
+        load_config(None, {"intent": {"type": "nearest", "radius": 1}})
+    with pytest.raises(ConfigError, match=r"robot plugin 'sim' is not available yet"):
+        load_config(None, {"robot": {"type": "sim"}})
+
+
+def test_relative_scene_is_resolved_next_to_the_config(tmp_path: Path) -> None:
+    (tmp_path / "scenes").mkdir()
+    (tmp_path / "scenes" / "s.yaml").write_text("objects: []\nslots: []\n")
+    (tmp_path / "c.yaml").write_text("scene: scenes/s.yaml\n")
+    assert load_config(tmp_path / "c.yaml").scene == tmp_path / "scenes" / "s.yaml"
+
+
+def test_bad_yaml_and_missing_file(tmp_path: Path) -> None:
+    (tmp_path / "bad.yaml").write_text("server: [unclosed\n")
+    with pytest.raises(ConfigError, match="not valid YAML"):
+        load_config(tmp_path / "bad.yaml")
+    with pytest.raises(ConfigError, match="does not exist"):
+        load_config(tmp_path / "missing.yaml")
