@@ -10,9 +10,11 @@ import ipaddress
 from pathlib import Path
 from typing import Any
 
+import numpy as np
 import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
 
+from ahead.core.frames import Calibration
 from ahead.errors import ConfigError
 from ahead.plugins import INTENT, ROBOT, PluginConfig
 
@@ -73,6 +75,14 @@ class CalibrationConfig(_Strict):
 
     translation: tuple[float, float, float] = (0.0, 0.0, 0.0)
     rotation: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 1.0)
+
+    @model_validator(mode="after")
+    def _check(self) -> CalibrationConfig:
+        self.build()  # refuses a non-unit quaternion or non-finite numbers, with the reason
+        return self
+
+    def build(self) -> Calibration:
+        return Calibration(np.array(self.translation), np.array(self.rotation))
 
 
 class AheadConfig(_Strict):

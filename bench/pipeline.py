@@ -17,7 +17,9 @@ from __future__ import annotations
 
 import argparse
 import asyncio
+import contextlib
 import json
+import os
 import platform
 import subprocess
 import sys
@@ -57,10 +59,8 @@ async def client_main(url: str, rate: float, seconds: float) -> None:
         for i, p in enumerate(payloads):
             await asyncio.sleep(max(0.0, start + i / rate - time.perf_counter()))
             await client.send(p)
-        try:
+        with contextlib.suppress(TimeoutError):  # a lost intent is counted below, not raised
             await client.wait_for_intents(len(payloads), timeout=5.0)
-        except TimeoutError:
-            pass
     print(
         json.dumps(
             {
@@ -72,21 +72,30 @@ async def client_main(url: str, rate: float, seconds: float) -> None:
     )
 
 
-def baseline_us(frames: list[Frame]) -> np.ndarray:
-    """The per-frame computation alone, called directly: the same stages, no service around them."""
+def baseline_us(frames: list[Frame], rate: float | None) -> np.ndarray:
+    """The per-frame computation alone, called directly: the same stages, no service around them.
+
+    With ``rate``, frames are paced as in the service run (the process sleeps between them). On these
+    VMs a sleeping process wakes with cold caches and runs the same code several times slower, so
+    the paced baseline is the fair one to compare the service with; back-to-back is the best case.
+    """
+    from ahead_plugins.intent.nearest import NearestConfig, NearestIntent
+
     from ahead.core.resampler import Hold, Resampler
     from ahead.core.transform import HeadCentric
     from ahead.plugins import Phase
     from ahead.protocol.codec import decode
     from ahead.protocol.convert import frame_to_sample
     from ahead.protocol.messages import Intent
-    from ahead_plugins.intent.nearest import NearestConfig, NearestIntent
 
     scene = load_scene(SCENE)
     payloads = [f.model_dump_json(exclude_none=True) for f in frames]
     resampler, transform, plugin = Resampler(), HeadCentric(), NearestIntent(NearestConfig())
     out = []
-    for p in payloads:
+    start = time.perf_counter()
+    for n, p in enumerate(payloads):
+        if rate:
+            time.sleep(max(0.0, start + n / rate - time.perf_counter()))
         t0 = time.perf_counter_ns()
         msg = decode(p)
         assert isinstance(msg, Frame)
@@ -154,30 +163,38 @@ def main() -> int:
         asyncio.run(client_main(args.client, args.rate, args.seconds))
         return 0
 
-    base = baseline_us(frames_at(60.0, args.seconds))[60:]
-    base_p50, base_p99 = float(np.percentile(base, 50)), float(np.percentile(base, 99))
+    hot = baseline_us(frames_at(60.0, args.seconds), None)[60:]
+    hot_p50, hot_p99 = float(np.percentile(hot, 50)), float(np.percentile(hot, 99))
     rows = []
     with tempfile.TemporaryDirectory() as tmp:
         for rate in (60.0, 90.0, 120.0):
-            rows.append(asyncio.run(run_rate(rate, args.seconds, Path(tmp))))
-    for r in rows:
-        r["p50_vs_baseline"] = round(r["p50_us"] / base_p50, 2)
+            row = asyncio.run(run_rate(rate, args.seconds, Path(tmp)))
+            paced = baseline_us(frames_at(rate, args.seconds), rate)[int(rate) :]
+            row["baseline_paced_p50_us"] = round(float(np.percentile(paced, 50)), 1)
+            row["baseline_paced_p99_us"] = round(float(np.percentile(paced, 99)), 1)
+            row["p50_vs_paced_baseline"] = round(row["p50_us"] / row["baseline_paced_p50_us"], 2)
+            rows.append(row)
     result = {
         "benchmark": "pipeline: frame received -> intent sent (nearest, recording on)",
-        "machine": f"{platform.machine()} {platform.processor() or ''} python {platform.python_version()}".strip(),
+        "machine": f"{platform.machine()} {os.cpu_count()} cores, python {platform.python_version()}",
         "seconds_per_rate": args.seconds,
-        "baseline_direct_compute": {"p50_us": round(base_p50, 1), "p99_us": round(base_p99, 1)},
+        "baseline_direct_compute_back_to_back": {"p50_us": round(hot_p50, 1), "p99_us": round(hot_p99, 1)},
         "rates": rows,
         "target": {"p99_us_below": 1000, "frames_without_intent_at_120hz": 0},
         "meets_target": all(r["p99_us"] < 1000 for r in rows) and rows[-1]["frames_without_intent"] == 0,
         "date": time.strftime("%Y-%m-%d %H:%M:%S"),
     }
-    print(f"baseline (direct compute, no service): p50 {base_p50:.0f} us, p99 {base_p99:.0f} us")
-    print(f"{'rate':>6} {'sent':>6} {'lost':>5} {'p50 us':>8} {'p99 us':>8} {'max us':>8} {'p50/base':>9}")
+    print(f"baseline, direct compute back to back (best case): p50 {hot_p50:.0f} us, p99 {hot_p99:.0f} us")
+    print(
+        f"{'rate':>6} {'sent':>6} {'lost':>5} {'p50 us':>8} {'p99 us':>8} {'max us':>8} "
+        f"{'paced base p50/p99':>19} {'p50/base':>9}"
+    )
     for r in rows:
         print(
             f"{r['rate_hz']:>6.0f} {r['frames_sent']:>6} {r['frames_without_intent']:>5} {r['p50_us']:>8.0f} "
-            f"{r['p99_us']:>8.0f} {r['max_us']:>8.0f} {r['p50_vs_baseline']:>9.2f}"
+            f"{r['p99_us']:>8.0f} {r['max_us']:>8.0f} "
+            f"{r['baseline_paced_p50_us']:>10.0f}/{r['baseline_paced_p99_us']:<8.0f}"
+            f" {r['p50_vs_paced_baseline']:>9.2f}"
         )
     print(
         f"target p99 < 1000 us and nothing lost at 120 Hz: {'met' if result['meets_target'] else 'NOT met'}"

@@ -55,3 +55,10 @@ def test_bad_yaml_and_missing_file(tmp_path: Path) -> None:
         load_config(tmp_path / "bad.yaml")
     with pytest.raises(ConfigError, match="does not exist"):
         load_config(tmp_path / "missing.yaml")
+
+
+def test_calibration_must_be_a_unit_quaternion() -> None:
+    with pytest.raises(ConfigError, match="unit quaternion"):
+        load_config(None, {"calibration.rotation": [0, 0, 0, 2]})
+    cal = load_config(None, {"calibration.translation": [0.1, 0.2, 0.3]}).calibration.build()
+    assert cal.point_to_robot([0.0, 0.0, 0.0]).tolist() == [0.1, 0.2, 0.3]

@@ -1,19 +1,15 @@
-"""Chain stages as coroutines: each item runs through every stage in turn, in one pipeline task.
+"""Chain stages as coroutines: each item runs through every stage in turn, depth-first, to the sink.
 
-Ingest hands items over through one bounded queue, so the socket reader never waits on inference;
-from there an item and everything it produces go depth-first through the stages (``await
-stage.process(...)`` of the next stage for each output) and into the sink. Awaiting a coroutine that
-does not suspend is a plain call, so a frame crosses the whole chain in one turn of the event loop
-instead of one turn per stage: on this 2-core machine each extra turn costs tens of microseconds,
-which matters against a 1 ms budget.
+``submit`` runs the chain in the caller's task, under a lock that keeps items in order. Awaiting a
+coroutine that does not suspend is a plain call, so a frame goes from the socket reader through every
+stage and out of the socket in one turn of the event loop. Handing it to another task instead costs
+a turn per hop, and a turn (an epoll call) costs tens of microseconds on these machines, against a
+1 ms budget for the whole trip.
 
-Stages must not block. One that talks to hardware (a robot driver) keeps its I/O in a task of its
-own and only exchanges the latest values in ``process``.
-
-The queue applies backpressure rather than dropping: the resampler must see every frame, and a slow
-pipeline slows the socket reader (and so the client, through TCP) instead of silently losing data.
-A stage that raises loses only the item it was handling; the error is logged with the stage's name
-and counted.
+Stages must not block. One that talks to hardware (a robot driver) keeps its I/O in a task of its own
+and only exchanges the latest values in ``process``. Nothing is dropped: a slow pipeline slows the
+socket reader, and so the client through TCP, instead of silently losing frames. A stage that raises
+loses only the item it was handling; the error is logged with the stage's name and counted.
 """
 
 from __future__ import annotations
@@ -38,57 +34,42 @@ class Stage(ABC):
     async def process(self, item: object) -> Sequence[object]: ...
 
 
-class _Stop:
-    pass
-
-
-_STOP = _Stop()
-
-
 class Pipeline:
-    def __init__(self, stages: Sequence[Stage], sink: Sink, queue_size: int = 256) -> None:
+    def __init__(self, stages: Sequence[Stage], sink: Sink) -> None:
         if not stages:
             raise ValueError("a pipeline needs at least one stage")
         self.stages = list(stages)
         self._sink = sink
-        self._inbox: asyncio.Queue[object] = asyncio.Queue(queue_size)
-        self._task: asyncio.Task[None] | None = None
+        self._lock = asyncio.Lock()
+        self._started = False
         self.errors: dict[str, int] = {s.name: 0 for s in self.stages}
         self.errors["sink"] = 0
 
     @property
     def running(self) -> bool:
-        return self._task is not None and not self._task.done()
+        return self._started
 
     def start(self) -> None:
-        if self._task is not None:
+        if self._started:
             raise RuntimeError("pipeline already started")
-        self._task = asyncio.create_task(self._run(), name="pipeline")
+        self._started = True
 
     async def submit(self, item: object) -> None:
-        await self._inbox.put(item)
+        """Run ``item`` through every stage; returns when its outputs have reached the sink."""
+        if not self._started:
+            raise RuntimeError("start() the pipeline before submitting items")
+        async with self._lock:
+            await self._through(item, 0)
 
     async def drain(self) -> None:
-        """Wait until every submitted item has left the last stage."""
-        await self._inbox.join()
+        """Wait until the items submitted so far have left the last stage."""
+        async with self._lock:
+            pass
 
     async def stop(self) -> None:
-        """Finish the items already submitted, then end the pipeline task."""
-        if self._task is None:
-            return
-        await self._inbox.put(_STOP)
-        await self._task
-        self._task = None
-
-    async def _run(self) -> None:
-        while True:
-            item = await self._inbox.get()
-            try:
-                if item is _STOP:
-                    return
-                await self._through(item, 0)
-            finally:
-                self._inbox.task_done()
+        """Let the item in flight finish, then refuse new ones."""
+        await self.drain()
+        self._started = False
 
     async def _through(self, item: object, index: int) -> None:
         if index == len(self.stages):

@@ -88,18 +88,19 @@ class IntentStage(Stage):
                     f"probabilities for {len(ids)} {self.phase.value} candidates"
                 )
             top1 = ids[int(np.argmax(probs))] if len(ids) else None
-            msg = Intent(
+            # Built from values this stage checked above: skip re-validating them on the hot path.
+            msg = Intent.model_construct(
                 t=item.features.t,
                 phase=self.phase.value,
                 ready=True,
                 candidates=list(ids),
-                probs=[round(float(p), 6) for p in probs],
+                probs=probs.round(6).tolist(),
                 top1=top1,
                 plugin=self.plugin.name,
             )
             return (IntentOut(msg, item.received_ns), item)
         if isinstance(item, WindowHeld):
-            msg = Intent(
+            msg = Intent.model_construct(
                 t=item.hold.t,
                 phase=self.phase.value,
                 ready=False,

@@ -7,6 +7,7 @@ checks that the committed files match what this module writes.
 from __future__ import annotations
 
 import json
+import textwrap
 from pathlib import Path
 from typing import Any
 
@@ -239,10 +240,11 @@ minor versions only add optional fields, and the server's `welcome.protocol` tel
 - Positions and orientations are in the **headset world frame**, Unity's convention: left-handed,
   x right, y up, z forward, metres; the operator stands at the near edge of the table facing +z, the
   table top is y = 0. Head-forward is the head rotation applied to +z.
-- The robot base frame is right-handed with z up. The server maps world to base with a configured
-  calibration (`calibration.translation`, `calibration.rotation` in the config):
+- The robot base frame is right-handed with z up. Robot plugins map world to base with the configured
+  calibration (`calibration.translation`, `calibration.rotation` in the server config), and the
+  `robot` and `controller` messages come back in the headset world frame:
 
-{_indent(frames.__doc__ or "")}
+{_rst_to_md(frames.__doc__ or "")}
 
 ## Hand joints
 
@@ -293,8 +295,10 @@ code as the reason. `field` is a dotted path into the refused message (`joints.2
 """
 
 
-def _indent(text: str) -> str:
-    return "\n".join(("    " + line if line.strip() else "") for line in text.strip("\n").splitlines())
+def _rst_to_md(text: str) -> str:
+    """The module docstring of ahead.core.frames, minus its title line, as markdown."""
+    body = textwrap.dedent("\n".join(text.strip("\n").splitlines()[1:])).strip("\n")
+    return body.replace("::\n", ":\n").replace("``", "`")
 
 
 def render_schema() -> str:

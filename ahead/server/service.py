@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import asyncio
 import contextlib
+import gc
 import logging
 import time
 import uuid
@@ -23,13 +24,13 @@ from websockets.asyncio.server import Server, ServerConnection
 from ahead import __version__
 from ahead.config import AheadConfig
 from ahead.core.scene import Scene
+from ahead.errors import RecordingError
 from ahead.pipeline import Pipeline, Stage
 from ahead.pipeline.items import IntentOut, SessionEnded, SessionStarted
 from ahead.pipeline.stages import IntentStage, ResampleStage, RobotStage, TransformStage
 from ahead.plugins import INTENT, ROBOT, IntentPlugin, RobotPlugin
 from ahead.protocol.convert import scene_to_msg
 from ahead.protocol.messages import PROTOCOL_VERSION, Hello, SceneMsg, Welcome, WindowSpec
-from ahead.errors import RecordingError
 from ahead.recording import Recorder
 from ahead.scene_io import load_scene
 
@@ -77,6 +78,8 @@ class Service:
             scene = load_scene(config.scene) if config.scene is not None else Scene()
         self.scene = scene
         self.scene_msg: SceneMsg = scene_to_msg(scene)
+        # Headset world -> robot base, for robot plugins (docs/protocol.md, "Units and frames").
+        self.calibration = config.calibration.build()
         self.intent: IntentPlugin = INTENT.create(config.intent_config())
         robot_config = config.robot_config()
         self.robot: RobotPlugin | None = ROBOT.create(robot_config) if robot_config else None
@@ -112,6 +115,10 @@ class Service:
     async def start(self) -> None:
         from ahead.server.ingest import serve
 
+        # Everything allocated so far (modules, plugin weights) lives for the whole process: moving it
+        # out of the collector's reach keeps full collections, and their pauses, short mid-session.
+        gc.collect()
+        gc.freeze()
         self.pipeline.start()
         if self.robot is not None:
             await self.robot.start()
