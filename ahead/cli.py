@@ -67,11 +67,69 @@ def _parser() -> argparse.ArgumentParser:
     inspect = sub.add_parser("inspect", help="summarise a recording")
     inspect.add_argument("file", type=Path)
 
-    demo = sub.add_parser("demo", help="service + scripted operator over WebSocket, then a replay check")
+    demo = sub.add_parser("demo", help="service + simulated Quest over WebSocket, then a replay check")
     _add_config_flags(demo)
     demo.add_argument("--trials", type=int, default=3)
     demo.add_argument("--speed", type=float, default=1.0, help="1 = real time, 0 = unpaced")
     demo.add_argument("--out", type=Path, help="keep the demo recording in this folder")
+    demo.add_argument("--participant", default="p1", help="the simulated operator: p1..p5 or random:SEED")
+
+    dataset = sub.add_parser("dataset", help="synthetic datasets: generate, plot, info")
+    dsub = dataset.add_subparsers(dest="dataset_command", required=True, metavar="ACTION")
+    gen = dsub.add_parser("generate", help="synthetic operators x generated scenes x cued trials")
+    gen.add_argument(
+        "--participants",
+        default="5",
+        help="a count (5 = p1..p5; more adds random ones) or names: p1,p3,random:7",
+    )
+    gen.add_argument("--scenes", type=int, default=40)
+    gen.add_argument("--trials", type=int, default=5, help="trials per scene")
+    gen.add_argument("--out", type=Path, required=True)
+    gen.add_argument("--seed", type=int, default=0)
+    gen.add_argument("--rate", type=float, default=60.0, help="tracking rate of the synthetic headset, Hz")
+    gen.add_argument("--workers", type=int, help="processes (default: one per core)")
+    plot = dsub.add_parser("plot", help="top-down paths, speed profiles and head-hand lead of a few trials")
+    plot.add_argument("path", type=Path, help="a dataset folder, a folder of recordings, or one recording")
+    plot.add_argument("--episodes", type=int, default=6)
+    plot.add_argument("--participant", help="only this participant's episodes")
+    plot.add_argument("--out", type=Path, help="PNG file (default: PATH/plots/episodes.png)")
+    info = dsub.add_parser("info", help="what a dataset holds")
+    info.add_argument("path", type=Path)
+
+    op = sub.add_parser(
+        "operator", help="a simulated Quest: a synthetic operator over the WebSocket protocol"
+    )
+    op.add_argument("--url", default="ws://127.0.0.1:8765")
+    op.add_argument("--participant", default="p1", help="p1..p5 or random:SEED")
+    op.add_argument(
+        "--trials", type=int, default=6, help="trials to perform when the server does not cue them"
+    )
+    op.add_argument("--interface", choices=["natural", "ui", "dwell"], default="natural")
+    op.add_argument(
+        "--speed", type=float, default=1.0, help="1 = real time, 0 = as fast as the server accepts"
+    )
+    op.add_argument("--seed", type=int, default=0)
+    op.add_argument(
+        "--redo-rate", type=float, default=0.0, help="in data collection, chance of redoing a trial"
+    )
+    op.add_argument("--auth-token")
+
+    collect = sub.add_parser(
+        "collect", help="data-collection mode: cue trials to a headset and record a dataset"
+    )
+    collect.add_argument("--participant", required=True, help="id of the person in the headset (e.g. p6)")
+    collect.add_argument("--scenes", type=int, default=40)
+    collect.add_argument("--trials", type=int, default=5, help="trials per scene")
+    collect.add_argument("--out", type=Path, required=True)
+    collect.add_argument("--seed", type=int, default=0)
+    collect.add_argument("--config", type=Path)
+    collect.add_argument("--host")
+    collect.add_argument("--port", type=int)
+    collect.add_argument("--auth-token")
+    collect.add_argument("--insecure", action="store_true")
+    collect.add_argument("--tls-cert", type=Path)
+    collect.add_argument("--tls-key", type=Path)
+    collect.add_argument("--set", action="append", default=[], metavar="KEY=VALUE")
 
     docs = sub.add_parser("protocol-docs", help="write docs/protocol.md and docs/protocol.schema.json")
     docs.add_argument("--out", type=Path, default=Path("docs"))
@@ -138,12 +196,120 @@ def _run(args: argparse.Namespace) -> int:
         from ahead.demo import run_demo
 
         config = load_config(args.config, _overrides(args))
-        return asyncio.run(run_demo(config, trials=args.trials, speed=args.speed, out=args.out))
+        return asyncio.run(
+            run_demo(config, trials=args.trials, speed=args.speed, out=args.out, who=args.participant)
+        )
+    if args.command == "dataset":
+        return _dataset(args)
+    if args.command == "operator":
+        from ahead.synth.quest import run_operator
+
+        return asyncio.run(
+            run_operator(
+                args.url,
+                participant=args.participant,
+                trials=args.trials,
+                interface=args.interface,
+                speed=args.speed,
+                seed=args.seed,
+                redo_rate=args.redo_rate,
+                auth_token=args.auth_token,
+            )
+        )
+    if args.command == "collect":
+        return asyncio.run(_collect(args))
     if args.command == "protocol-docs":
         from ahead.protocol.docs import write_docs
 
         return write_docs(args.out, check=args.check)
     raise AssertionError(args.command)
+
+
+def _participants(spec: str) -> list[str]:
+    if spec.isdigit():
+        n = int(spec)
+        return [f"p{k}" for k in range(1, min(n, 5) + 1)] + [f"random:{k}" for k in range(n - 5)]
+    return [p.strip() for p in spec.split(",") if p.strip()]
+
+
+def _dataset(args: argparse.Namespace) -> int:
+    if args.dataset_command == "generate":
+        import time
+
+        from ahead.data.dataset import generate_dataset
+
+        start = time.perf_counter()
+        manifest = generate_dataset(
+            args.out,
+            participants=_participants(args.participants),
+            scenes=args.scenes,
+            trials=args.trials,
+            seed=args.seed,
+            rate_hz=args.rate,
+            workers=args.workers,
+        )
+        eps = manifest["episodes"]
+        mean = sum(e["duration_s"] for e in eps) / max(1, len(eps))
+        print(
+            f"wrote {len(eps)} episodes ({sum(e['frames'] for e in eps)} frames, mean trial {mean:.2f} s) "
+            f"to {args.out} in {time.perf_counter() - start:.1f} s"
+        )
+        return 0
+    from ahead.data.dataset import load_episodes
+
+    episodes = load_episodes(args.path, progress=args.dataset_command == "info")
+    if args.dataset_command == "info":
+        from collections import Counter
+
+        people = Counter(e.participant for e in episodes)
+        durations = [e.duration for e in episodes]
+        print(
+            f"{args.path}: {len(episodes)} episodes from {len(people)} participants "
+            f"({', '.join(f'{p}: {n}' for p, n in sorted(people.items()))}); trial duration "
+            f"mean {sum(durations) / len(durations):.2f} s, min {min(durations):.2f} s, "
+            f"max {max(durations):.2f} s"
+        )
+        return 0
+    from ahead.data.plot import plot_episodes
+
+    mine = [e for e in episodes if args.participant in (None, e.participant)]
+    chosen = (
+        [e for e in mine if e.info.scene_index == mine[0].info.scene_index][: args.episodes] if mine else []
+    )
+    if not chosen:
+        raise AheadError(f"no episodes of participant {args.participant!r} in {args.path}")
+    base = args.path if args.path.is_dir() else args.path.parent
+    out = plot_episodes(chosen, args.out or base / "plots" / "episodes.png", title=str(args.path))
+    print(f"wrote {out}")
+    return 0
+
+
+async def _collect(args: argparse.Namespace) -> int:
+    from ahead.collect.stage import run_collect
+    from ahead.config import load_config
+
+    config = load_config(args.config, _overrides(args))
+    stop = asyncio.Event()
+    loop = asyncio.get_running_loop()
+    for sig in (signal.SIGINT, signal.SIGTERM):
+        with contextlib.suppress(NotImplementedError):
+            loop.add_signal_handler(sig, stop.set)
+    n = await run_collect(
+        config,
+        participant=args.participant,
+        scenes=args.scenes,
+        trials=args.trials,
+        out=args.out,
+        seed=args.seed,
+        stop=stop,
+        on_ready=lambda url: print(
+            f"collecting for {args.participant} on {url}: {args.scenes} scenes x "
+            f"{args.trials} trials; Ctrl-C to stop",
+            flush=True,
+        ),
+    )
+    print(f"recorded {n} episodes to {args.out}")
+    return 0
 
 
 async def _serve(config: Any) -> int:

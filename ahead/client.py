@@ -11,7 +11,7 @@ import contextlib
 import json
 import ssl as ssl_module
 import time
-from collections.abc import Iterable
+from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field
 from typing import Any, Literal
 
@@ -35,6 +35,7 @@ class Received:
     welcome: dict[str, Any] | None = None
     scene: dict[str, Any] | None = None
     intents: list[dict[str, Any]] = field(default_factory=list)
+    cues: list[dict[str, Any]] = field(default_factory=list)
     errors: list[dict[str, Any]] = field(default_factory=list)
     other: list[dict[str, Any]] = field(default_factory=list)
 
@@ -64,7 +65,8 @@ class HeadsetClient:
         self.ws: ClientConnection | None = None
         self.received = Received()
         self._reader: asyncio.Task[None] | None = None
-        self._intent_event = asyncio.Event()
+        self._arrived = asyncio.Event()  # set whenever a message arrives (or the connection ends)
+        self.closed = False
 
     async def __aenter__(self) -> HeadsetClient:
         await self.open()
@@ -135,17 +137,24 @@ class HeadsetClient:
 
     async def wait_for_intents(self, count: int, timeout: float = 10.0) -> None:
         """Wait until ``count`` intents in total have arrived."""
+        await self.wait_until(lambda r: len(r.intents) >= count, timeout)
+
+    async def wait_until(self, predicate: Callable[[Received], bool], timeout: float = 10.0) -> None:
+        """Wait until ``predicate(self.received)`` holds; ``ClientError`` if the server hangs up first."""
         async with asyncio.timeout(timeout):
-            while len(self.received.intents) < count:
-                self._intent_event.clear()
-                await self._intent_event.wait()
+            while not predicate(self.received):
+                if self.closed:
+                    raise ClientError("the server closed the connection")
+                self._arrived.clear()
+                await self._arrived.wait()
 
     async def _read(self) -> None:
         assert self.ws is not None
         with contextlib.suppress(ConnectionClosed):
             async for data in self.ws:
                 self._dispatch(json.loads(data))
-        self._intent_event.set()
+        self.closed = True
+        self._arrived.set()
 
     def _dispatch(self, msg: dict[str, Any]) -> None:
         kind = msg.get("type")
@@ -155,8 +164,10 @@ class HeadsetClient:
             self.received.scene = msg
         elif kind == "intent":
             self.received.intents.append(msg)
-            self._intent_event.set()
+        elif kind == "cue":
+            self.received.cues.append(msg)
         elif kind == "error":
             self.received.errors.append(msg)
         else:
             self.received.other.append(msg)
+        self._arrived.set()

@@ -14,18 +14,14 @@ leave it. Head data comes from every sample: the head is tracked even when the h
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
 from dataclasses import dataclass
 from enum import StrEnum
 from typing import Final
 
 import numpy as np
-import numpy.typing as npt
 
 from ahead.core.geometry import FloatArray
 from ahead.core.hand import NUM_OPENXR_JOINTS
-
-IntArray = npt.NDArray[np.intp]
 
 _JOINTS_SHAPE: Final = (NUM_OPENXR_JOINTS, 3)
 # Two times closer than this are the same instant (or 16 ulp of t, for huge clocks). It must exceed the
@@ -34,9 +30,24 @@ _JOINTS_SHAPE: Final = (NUM_OPENXR_JOINTS, 3)
 _EPS_S: Final = 1e-9
 # SLERP weights sin(u θ) / sin θ tend to u as θ -> 0; the floor keeps θ = 0 (identical samples) off 0/0.
 _MIN_ARC: Final = 1e-12
+# Columns of a head row: position, rotation quaternion, forward ray.
+_POS: Final = slice(0, 3)
+_ROT: Final = slice(3, 7)
+_FWD: Final = slice(7, 10)
+_HEAD_WIDTH: Final = 10
+# Weight matrices kept for reuse, one per number of live samples (which jitter moves by one or two).
+_MAX_CACHED_WEIGHTS: Final = 8
+# A head orientation as the resampler stores it: unit quaternion x, y, z, w, then the forward ray.
+_Orientation = tuple[float, float, float, float, float, float, float]
+# A weight matrix, a flat view of it for plain float stores (memoryview: no numpy call), and as many zeros.
+_Weights = tuple[FloatArray, "memoryview[float]", "memoryview[float]"]
 
 
-@dataclass(frozen=True, eq=False)
+# Sample and Window are made once per frame. Their __init__ is the frozen dataclass's, written out: plain
+# stores into the instance dict instead of one object.__setattr__ call per field.
+
+
+@dataclass(frozen=True, eq=False, init=False)
 class Sample:
     """One raw headset frame as the core sees it (world frame, metres, seconds)."""
 
@@ -46,8 +57,23 @@ class Sample:
     head_position: FloatArray  # (3,)
     head_rotation: FloatArray  # (4,) unit quaternion x, y, z, w
 
+    def __init__(
+        self,
+        t: float,
+        joints: FloatArray,
+        hand_tracked: bool,
+        head_position: FloatArray,
+        head_rotation: FloatArray,
+    ) -> None:
+        d = self.__dict__
+        d["t"] = t
+        d["joints"] = joints
+        d["hand_tracked"] = hand_tracked
+        d["head_position"] = head_position
+        d["head_rotation"] = head_rotation
 
-@dataclass(frozen=True, eq=False)
+
+@dataclass(frozen=True, eq=False, init=False)
 class Window:
     """Exactly T frames, uniformly spaced in time, ending at the newest sample."""
 
@@ -56,6 +82,21 @@ class Window:
     head_position: FloatArray  # (T, 3)
     head_rotation: FloatArray  # (T, 4) unit x, y, z, w; signs kept continuous (q and -q are one rotation)
     head_forward: FloatArray  # (T, 3) unit vectors
+
+    def __init__(
+        self,
+        times: FloatArray,
+        joints: FloatArray,
+        head_position: FloatArray,
+        head_rotation: FloatArray,
+        head_forward: FloatArray,
+    ) -> None:
+        d = self.__dict__
+        d["times"] = times
+        d["joints"] = joints
+        d["head_position"] = head_position
+        d["head_rotation"] = head_rotation
+        d["head_forward"] = head_forward
 
     @property
     def t_end(self) -> float:
@@ -82,105 +123,113 @@ class Hold:
 
 
 class _Track:
-    """Time-ordered samples in a flat buffer, kept contiguous so searchsorted and gathers run on views.
+    """Time-ordered samples: times (and any per-sample scalars) in Python lists, values in numpy rows.
 
-    New samples go at the end; when the end is reached the live part is moved to the front (or the buffer
-    doubles if it is more than half full), so appends are amortised O(1) and never copy per push.
+    Row ``r`` of ``data`` and index ``r`` of every list belong to one sample; the live samples are
+    ``start`` up to the end of the lists. The per-window index search runs in plain Python over the
+    lists, and the values are read by one matmul over a contiguous row slice. On the service's paced
+    stream every distinct numpy call runs with cold caches and costs several microseconds, so small
+    things (a few dozen comparisons, ten stores into a row) are done in plain Python instead. When the
+    buffer is full the live part moves to the front (or the buffer doubles if it is more than half
+    full), so appends are amortised O(1) and never copy per push.
     """
 
-    def __init__(self, shapes: Sequence[tuple[int, ...]], capacity: int) -> None:
-        self._shapes = tuple(shapes)
-        self._cap = capacity
-        self._times: FloatArray = np.empty(capacity)
-        self._data: list[FloatArray] = [np.empty((capacity, *s)) for s in self._shapes]
-        self._start = 0
-        self._stop = 0
+    def __init__(self, shape: tuple[int, ...], lists: int, capacity: int) -> None:
+        self._shape = shape
+        self.width = math.prod(shape)  # values per sample
+        self.cap = capacity
+        self._allocate()
+        self.times: list[float] = []
+        self.lists: tuple[list[float], ...] = tuple([] for _ in range(lists))
+        self.start = 0
+
+    def _allocate(self) -> None:
+        self.data: FloatArray = np.empty((self.cap, *self._shape))
+        self.rows: FloatArray = self.data.reshape(self.cap, self.width)  # the same memory, a row a sample
+        # The same memory again, flat, for writing samples with plain float stores (no numpy call).
+        self.flat = self.rows.reshape(-1).data.cast("B").cast("d")
 
     def __len__(self) -> int:
-        return self._stop - self._start
+        return len(self.times) - self.start
 
     def clear(self) -> None:
-        self._start = self._stop = 0
+        self.times.clear()
+        for lst in self.lists:
+            lst.clear()
+        self.start = 0
 
-    @property
-    def times(self) -> FloatArray:
-        return self._times[self._start : self._stop]
-
-    def field(self, k: int) -> FloatArray:
-        return self._data[k][self._start : self._stop]
-
-    def first_time(self) -> float:
-        return float(self._times[self._start])
-
-    def last_time(self) -> float:
-        return float(self._times[self._stop - 1])
-
-    def append(self, t: float, values: Sequence[FloatArray]) -> None:
-        if self._stop == self._cap:
-            self._make_room()
-        self._times[self._stop] = t
-        for arr, v in zip(self._data, values, strict=True):
-            arr[self._stop] = v
-        self._stop += 1
+    def make_room(self) -> None:
+        """Called when the lists have reached ``cap``: make space for at least one more sample."""
+        start, stop = self.start, len(self.times)
+        n = stop - start
+        if 2 * n > self.cap:  # more than half full: grow, or compaction would run again almost at once
+            old = self.data
+            self.cap *= 2
+            self._allocate()
+            self.data[:n] = old[start:stop]
+        else:  # the live part sits in the upper half, so source and destination do not overlap
+            self.data[:n] = self.data[start:stop]
+        del self.times[:start]
+        for lst in self.lists:
+            del lst[:start]
+        self.start = 0
 
     def trim(self, t_keep: float) -> None:
         """Drop the samples before the last one at or before ``t_keep``: no window will need them again."""
-        k = int(np.searchsorted(self.times, t_keep, side="right")) - 1
-        if k > 0:
-            self._start += k
-
-    def _make_room(self) -> None:
-        n = len(self)
-        if 2 * n > self._cap:  # more than half full: grow, or compaction would run again almost at once
-            self._cap *= 2
-            times = np.empty(self._cap)
-            times[:n] = self.times
-            self._times = times
-            data = []
-            for arr, s in zip(self._data, self._shapes, strict=True):
-                new = np.empty((self._cap, *s))
-                new[:n] = arr[self._start : self._stop]
-                data.append(new)
-            self._data = data
-        else:  # the live part sits in the upper half, so source and destination do not overlap
-            self._times[:n] = self.times
-            for arr in self._data:
-                arr[:n] = arr[self._start : self._stop]
-        self._start, self._stop = 0, n
+        times = self.times
+        s = self.start
+        last = len(times) - 1
+        while s < last and times[s + 1] <= t_keep:
+            s += 1
+        self.start = s
 
 
-def _interpolation(times: FloatArray, tq: FloatArray, eps: float) -> tuple[IntArray, FloatArray, FloatArray]:
-    """Where each query time falls in ``times``: left neighbour ``i``, fraction ``u``, and the matrix.
+def _lerp_matrix(times: list[float], start: int, t: float, offsets: list[float], eps: float) -> FloatArray:
+    """``M`` (queries, samples): linear interpolation of the live samples at ``t - offsets`` is ``M @ v``.
 
-    ``M`` (queries, samples) has ``1 - u`` at ``i`` and ``u`` at ``i + 1`` in each row, so linear
-    interpolation of any per-sample array is one matmul, ``M @ values``, exact where ``u`` is 0 or 1.
-    A query within ``eps`` of a sample gets ``u`` exactly 0 or 1, so an on-grid stream is copied, not
-    blended. Callers guarantee at least two samples and ``times[0] <= tq[0] + eps``.
+    Row ``j`` has ``1 - u`` at the left neighbour of query ``j`` and ``u`` at the right one, exact where
+    ``u`` is 0 or 1: a query within ``eps`` of a sample snaps onto it, so an on-grid stream is copied,
+    not blended. The newest query interpolates the last interval. Callers guarantee at least two live
+    samples and ``times[start] <= t - offsets[0] + eps``.
     """
-    n = times.shape[0]
-    k = np.searchsorted(times, tq + eps, side="right")  # >= 1 by the caller's guarantee
-    np.minimum(k, n - 1, out=k)  # the newest query interpolates the last interval at u = 1
-    i = k - 1
-    t0 = times[i]
-    t1 = times[k]
-    after = tq - t0
-    before = t1 - tq
-    u = after / (t1 - t0)
-    # The snaps also clamp: u < 0 needs after < 0 and u > 1 needs before < 0 (np.clip is slow here).
-    u[after < eps] = 0.0
-    u[before < eps] = 1.0
-    m = np.zeros((tq.shape[0], n))
-    rows = np.arange(tq.shape[0])
-    m[rows, i] = 1.0 - u
-    m[rows, k] = u
-    return i, u, m
+    n = len(times) - start
+    last = len(times) - 1
+    m = np.zeros(len(offsets) * n)
+    wv = m.data.cast("B").cast("d")  # plain float stores into the fresh matrix
+    k = start + 1
+    row = -start  # flat index of (query, sample 0) minus start
+    for off in offsets:
+        tq = t - off
+        x = tq + eps
+        while k < last and times[k] <= x:
+            k += 1
+        t1 = times[k]
+        c = row + k
+        row += n
+        if t1 - tq < eps:
+            wv[c] = 1.0
+            continue
+        t0 = times[k - 1]
+        after = tq - t0
+        if after < eps:
+            wv[c - 1] = 1.0
+            continue
+        u = after / (t1 - t0)
+        wv[c - 1] = 1.0 - u
+        wv[c] = u
+    return m.reshape(len(offsets), n)
 
 
-def _arc(a: tuple[float, ...], b: tuple[float, ...]) -> float:
-    """Angle between unit vectors; the atan2 form stays accurate when they are nearly equal or opposite."""
-    d = math.sqrt(sum((p - q) * (p - q) for p, q in zip(a, b, strict=True)))
-    s = math.sqrt(sum((p + q) * (p + q) for p, q in zip(a, b, strict=True)))
-    return max(2.0 * math.atan2(d, s), _MIN_ARC)
+def _weight_matrix(rows: int, cols: int) -> _Weights:
+    """A (rows, cols) matrix, a flat writable view of it and a flat view of as many zeros."""
+    m = np.zeros((rows, cols))
+    return m, m.reshape(-1).data.cast("B").cast("d"), memoryview(bytes(8 * rows * cols)).cast("d")
+
+
+def _arc(d2: float, s2: float) -> float:
+    """Angle between unit vectors a, b from |a - b|^2 and |a + b|^2: the atan2 form stays accurate when
+    they are nearly equal or opposite."""
+    return max(2.0 * math.atan2(math.sqrt(d2), math.sqrt(s2)), _MIN_ARC)
 
 
 class Resampler:
@@ -188,6 +237,8 @@ class Resampler:
 
     ``frames`` frames ``seconds / frames`` apart (the defaults give 30 frames at 1/60 s, spanning
     29/60 s). ``max_gap_s`` is the longest stretch without a tracked hand that is interpolated over.
+    Every window's arrays are freshly allocated (the three head arrays are views of one block), so a
+    window stays valid after later pushes. A resampler is for one thread: it reuses scratch buffers.
     """
 
     def __init__(self, frames: int = 30, seconds: float = 0.5, max_gap_s: float = 0.1) -> None:
@@ -203,16 +254,20 @@ class Resampler:
         self.dt: Final = self.seconds / frames
         self.span: Final = (frames - 1) * self.dt  # time from the first to the last frame of a window
         self._offsets: FloatArray = np.arange(frames - 1, -1, -1, dtype=np.float64) * self.dt  # (T-1-k) dt
+        self._offset_list: list[float] = self._offsets.tolist()
         # Room for a window at 240 Hz before the buffers first grow; they grow on their own if needed.
         capacity = 2 * (int(self.seconds * 240) + 8)
-        # Head data, from every sample: position; [rotation, forward padded to 4-D], SLERPed together;
-        # and [SLERP angle, its sine] x [quaternion, forward] from the previous sample to this one.
-        self._head = _Track(((3,), (2, 4), (2, 2)), capacity)
-        self._hand = _Track((_JOINTS_SHAPE,), capacity)  # joints: tracked samples only
+        # Head data, from every sample: rows of position, rotation and forward ray (_POS, _ROT, _FWD);
+        # lists of the SLERP angle and its sine from the previous sample to this one, for the rotation
+        # and for the forward ray.
+        self._head = _Track((_HEAD_WIDTH,), 4, capacity)
+        self._hand = _Track(_JOINTS_SHAPE, 0, capacity)  # joints: tracked samples only
         self._last: Window | Hold | None = None
         self._window: Window | None = None
         self._newest_t = -math.inf
-        self._prev: tuple[tuple[float, ...], tuple[float, ...]] | None = None  # last stored (q, forward)
+        self._prev: _Orientation | None = None  # the last stored orientation
+        # The head's weight matrix, (3 T, live samples), by number of live samples: reused, not reallocated.
+        self._weights: dict[int, _Weights] = {}
         self._gap_end = -math.inf  # end time and length of the latest too-long hand gap
         self._gap_len = 0.0
 
@@ -248,7 +303,7 @@ class Resampler:
         head_position = np.asarray(sample.head_position, dtype=np.float64)
         if head_position.shape != (3,):
             raise ValueError(f"head_position must be (3,), got {head_position.shape}")
-        q, forward = self._orientation(sample.head_rotation)
+        x, y, z, w, fx, fy, fz = orientation = self._orientation(sample.head_rotation)
         joints = None
         if sample.hand_tracked:
             joints = np.asarray(sample.joints, dtype=np.float64)
@@ -258,34 +313,60 @@ class Resampler:
         # Validated: commit.
         self._newest_t = t
         eps = max(_EPS_S, 16.0 * math.ulp(t))
-        t_first = t - self.span
-        prev = self._prev if self._prev is not None else (q, forward)
-        arcs = (_arc(prev[0], q), _arc(prev[1], forward))
-        self._prev = (q, forward)
-        self._head.append(
-            t,
-            (
-                head_position,
-                np.array((q, (*forward, 0.0))),
-                np.array((arcs, (math.sin(arcs[0]), math.sin(arcs[1])))),
-            ),
+        t_keep = t - self.span + eps  # the window's first frame time, plus the snapping tolerance
+        px, py, pz, pw, gx, gy, gz = self._prev if self._prev is not None else orientation
+        self._prev = orientation
+        arc_q = _arc(
+            (px - x) * (px - x) + (py - y) * (py - y) + (pz - z) * (pz - z) + (pw - w) * (pw - w),
+            (px + x) * (px + x) + (py + y) * (py + y) + (pz + z) * (pz + z) + (pw + w) * (pw + w),
         )
-        self._head.trim(t_first + eps)
+        arc_f = _arc(
+            (gx - fx) * (gx - fx) + (gy - fy) * (gy - fy) + (gz - fz) * (gz - fz),
+            (gx + fx) * (gx + fx) + (gy + fy) * (gy + fy) + (gz + fz) * (gz + fz),
+        )
+        head = self._head
+        if len(head.times) == head.cap:
+            head.make_room()
+        hx, hy, hz = head_position.tolist()
+        row = head.flat
+        r = _HEAD_WIDTH * len(head.times)
+        row[r] = hx
+        row[r + 1] = hy
+        row[r + 2] = hz
+        row[r + 3] = x
+        row[r + 4] = y
+        row[r + 5] = z
+        row[r + 6] = w
+        row[r + 7] = fx
+        row[r + 8] = fy
+        row[r + 9] = fz
+        head.times.append(t)
+        a_q, s_q, a_f, s_f = head.lists
+        a_q.append(arc_q)
+        s_q.append(math.sin(arc_q))
+        a_f.append(arc_f)
+        s_f.append(math.sin(arc_f))
+        head.trim(t_keep)
         if joints is not None:
-            if len(self._hand):
-                gap = t - self._hand.last_time()
+            hand = self._hand
+            if len(hand):
+                gap = t - hand.times[-1]
                 if gap > self.max_gap_s + eps:
                     self._gap_end, self._gap_len = t, gap
-            self._hand.append(t, (joints,))
-            self._hand.trim(t_first + eps)
+            if len(hand.times) == hand.cap:
+                hand.make_room()
+            hand.data[len(hand.times)] = joints
+            hand.times.append(t)
+            hand.trim(t_keep)
 
-        result = self._evaluate(t, t_first, eps, joints is not None)
+        result = self._evaluate(t, t_keep, eps, joints is not None)
         self._last = result
         self._window = result if isinstance(result, Window) else None
         return result
 
-    def _orientation(self, rotation: FloatArray) -> tuple[tuple[float, ...], tuple[float, ...]]:
-        """Unit quaternion, on the previous sample's side, and its forward ray ``rotate(q, FORWARD)``.
+    def _orientation(self, rotation: FloatArray) -> _Orientation:
+        """Unit quaternion x, y, z, w, on the previous sample's side, and its forward ray
+        ``rotate(q, FORWARD)``.
 
         q and -q are one rotation; keeping each on the previous one's side makes neighbours at most
         90 degrees apart in 4-D, so plain SLERP between them is slerp_quat's short way round, and the
@@ -294,33 +375,34 @@ class Resampler:
         r = np.asarray(rotation, dtype=np.float64)
         if r.shape != (4,):
             raise ValueError(f"head_rotation must be (4,) x, y, z, w, got {r.shape}")
-        x, y, z, w = (float(c) for c in r)
+        x, y, z, w = r.tolist()
         n = math.sqrt(x * x + y * y + z * z + w * w)
         if not (n > 0 and math.isfinite(n)):
             raise ValueError(f"head_rotation must be a nonzero finite quaternion, got {rotation!r}")
         x, y, z, w = x / n, y / n, z / n, w / n
         if self._prev is not None:
-            px, py, pz, pw = self._prev[0]
+            px, py, pz, pw = self._prev[:4]
             if x * px + y * py + z * pz + w * pw < 0:
                 x, y, z, w = -x, -y, -z, -w
         # FORWARD is +z, so rotate(q, FORWARD) is the third column of quat_to_matrix(q).
-        forward = (2 * (x * z + y * w), 2 * (y * z - x * w), 1 - 2 * (x * x + y * y))
-        return (x, y, z, w), forward
+        return x, y, z, w, 2 * (x * z + y * w), 2 * (y * z - x * w), 1 - 2 * (x * x + y * y)
 
-    def _evaluate(self, t: float, t_first: float, eps: float, tracked: bool) -> Window | Hold:
+    def _evaluate(self, t: float, t_keep: float, eps: float, tracked: bool) -> Window | Hold:
+        hand = self._hand
         if not tracked:
-            if len(self._hand):
-                detail = f"hand not tracked for {t - self._hand.last_time():.2f} s"
+            if len(hand):
+                detail = f"hand not tracked for {t - hand.times[-1]:.2f} s"
             else:
                 detail = "hand not tracked yet"
             return Hold(t, HoldReason.UNTRACKED, detail)
-        if self._head.first_time() > t_first + eps:
-            have = t - self._head.first_time()
-            return Hold(t, HoldReason.WARMING_UP, f"{have:.2f} s of {self.span:.2f} s buffered")
-        if self._hand.first_time() > t_first + eps:
-            have = t - self._hand.first_time()
-            return Hold(t, HoldReason.WARMING_UP, f"hand tracked for {have:.2f} s of {self.span:.2f} s")
-        if self._gap_end > t_first + eps:
+        head = self._head
+        first = head.times[head.start]
+        if first > t_keep:
+            return Hold(t, HoldReason.WARMING_UP, f"{t - first:.2f} s of {self.span:.2f} s buffered")
+        first = hand.times[hand.start]
+        if first > t_keep:
+            return Hold(t, HoldReason.WARMING_UP, f"hand tracked for {t - first:.2f} s of {self.span:.2f} s")
+        if self._gap_end > t_keep:
             return Hold(
                 t,
                 HoldReason.GAP,
@@ -329,28 +411,82 @@ class Resampler:
         return self._resample(t, eps)
 
     def _resample(self, t: float, eps: float) -> Window:
-        times = t - self._offsets
+        """Sample the buffers at ``t - offsets``: one weight matrix for the head, two matmuls in all.
+
+        The head weights stack three blocks of rows: linear interpolation (position), then SLERP for
+        the rotation and for the forward ray, with the angles computed at push time: the same weights as
+        geometry.slerp_vec / slerp_quat (tests check that), without arccos and norms for every window.
+        The index search is _lerp_matrix's; see there. The weights are plain float stores into a reused
+        matrix (cleared by a memcpy), so building it costs no numpy call.
+        """
+        frames = self.frames
         head = self._head
-        i, u, m = _interpolation(head.times, times, eps)
-        head_position: FloatArray = m @ head.field(0)
-        # SLERP with the angles computed at push time: the same weights as geometry.slerp_vec /
-        # slerp_quat (tests check that), without recomputing arccos and norms for every window.
-        k = i + 1
-        arcs = head.field(2)[k]  # (T, [angle, sine], [quaternion, forward])
-        arc = arcs[:, 0]
-        sin_arc = arcs[:, 1]
-        uu = u[:, None]
-        wa = np.sin((1.0 - uu) * arc) / sin_arc
-        wb = np.sin(uu * arc) / sin_arc
-        sphere = head.field(1)
-        rot_fwd = wa[..., None] * sphere[i] + wb[..., None] * sphere[k]
-        head_rotation = np.ascontiguousarray(rot_fwd[:, 0])
-        head_forward = np.ascontiguousarray(rot_fwd[:, 1, :3])
+        times = head.times
+        start = head.start
+        stop = len(times)
+        n = stop - start
+        last = stop - 1
+        arc_q, sin_q, arc_f, sin_f = head.lists
+        sin = math.sin
+        cached = self._weights.get(n)
+        if cached is None:
+            if len(self._weights) >= _MAX_CACHED_WEIGHTS:  # the rate moved on: forget the old sizes
+                self._weights.clear()
+            cached = self._weights[n] = _weight_matrix(3 * frames, n)
+        m, wv, zeros = cached
+        wv[:] = zeros  # clear the previous window's weights: a memcpy, no numpy call
+        q_rows = frames * n  # flat offset from a query's linear row to its rotation row
+        f_rows = 2 * q_rows  # ... and to its forward row
+        query_times: list[float] = []
+        k = start + 1
+        row = -start  # flat index of (query, sample 0) minus start
+        for off in self._offset_list:
+            tq = t - off
+            query_times.append(tq)
+            x = tq + eps
+            while k < last and times[k] <= x:
+                k += 1
+            t1 = times[k]
+            c = row + k
+            row += n
+            if t1 - tq < eps:  # on sample k (u = 1): every weight is exact
+                wv[c] = wv[c + q_rows] = wv[c + f_rows] = 1.0
+                continue
+            t0 = times[k - 1]
+            after = tq - t0
+            if after < eps:  # on sample k - 1 (u = 0)
+                c -= 1
+                wv[c] = wv[c + q_rows] = wv[c + f_rows] = 1.0
+                continue
+            u = after / (t1 - t0)
+            v = 1.0 - u
+            wv[c - 1] = v
+            wv[c] = u
+            a = arc_q[k]
+            s = sin_q[k]
+            c += q_rows
+            wv[c - 1] = sin(v * a) / s
+            wv[c] = sin(u * a) / s
+            a = arc_f[k]
+            s = sin_f[k]
+            c += q_rows
+            wv[c - 1] = sin(v * a) / s
+            wv[c] = sin(u * a) / s
+        # ndarray.dot, not @: the same BLAS call, through far less of numpy (matters with cold caches).
+        out = m.dot(head.data[start:stop])  # (3 T, _HEAD_WIDTH): the three blocks of rows
         hand = self._hand
-        if len(hand) != len(head) or hand.first_time() != head.first_time():
+        hs = hand.start
+        if len(hand) == n and hand.times[hs] == times[start]:
+            lerp = m[:frames]
+        else:
             # Some buffered samples are untracked: the hand has its own neighbours. (When the counts and
             # first times agree the two time lists are identical, since hand times are a subset.)
-            m = _interpolation(hand.times, times, eps)[2]
-        values = hand.field(0)
-        joints = (m @ values.reshape(values.shape[0], -1)).reshape(times.shape[0], *_JOINTS_SHAPE)
-        return Window(times, joints, head_position, head_rotation, head_forward)
+            lerp = _lerp_matrix(hand.times, hs, t, self._offset_list, eps)
+        joints = lerp.dot(hand.rows[hs : len(hand.times)]).reshape(frames, *_JOINTS_SHAPE)
+        return Window(
+            np.array(query_times),
+            joints,
+            out[:frames, _POS],
+            out[frames : 2 * frames, _ROT],
+            out[2 * frames :, _FWD],
+        )

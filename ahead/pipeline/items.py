@@ -11,7 +11,7 @@ from dataclasses import dataclass
 from ahead.core.resampler import Hold, Sample, Window
 from ahead.core.scene import Scene
 from ahead.core.transform import Features
-from ahead.protocol.messages import Event, Intent, Select
+from ahead.protocol.messages import Event, Frame, Intent, Select
 
 
 @dataclass(frozen=True, slots=True)
@@ -32,7 +32,8 @@ class SceneChanged:
 
 @dataclass(frozen=True, slots=True)
 class FrameIn:
-    sample: Sample
+    frame: Frame  # as received (validated)
+    sample: Sample  # the same frame as the core's numpy sample
     received_ns: int
 
 

@@ -20,6 +20,7 @@ from ahead.protocol.messages import (
     PROTOCOL_VERSION,
     ClientMessage,
     ControllerMsg,
+    Cue,
     Error,
     Event,
     Frame,
@@ -57,7 +58,8 @@ ERROR_CODES: dict[str, str] = {
     "timestamp_backwards": "a `frame` (or `event`/`select`) is older than the previous one of its kind",
     "unknown_object": "an `object_id` or `id` that the scene does not contain",
     "unknown_slot": "a `slot_id` or `id` that the scene does not contain",
-    "invalid_event": "an event that contradicts the state (grasp while holding, release of another object)",
+    "invalid_event": "an event that contradicts the state (grasp while holding, release of another object, "
+    "a trial_* event out of turn or outside data collection)",
 }
 
 
@@ -89,6 +91,17 @@ def _examples() -> list[BaseModel]:
             ],
             slots=[SceneSlot(id="slot_3", centre=(0.0, 0.2, 0.375), radius=0.15)],
         ),
+        Cue(
+            state="idle",
+            scene_index=3,
+            trial_index=1,
+            trials_done=16,
+            trials_total=200,
+            object_id="obj_4",
+            slot_id="slot_2",
+            message="pinch with the left hand to start, then move the red object to the red slot",
+        ),
+        Event(t=1240.0, kind="trial_start"),
         Intent(
             t=1234.5678,
             phase="object",
@@ -277,11 +290,30 @@ After `grasp`, intents switch from objects to slots; after `release`, back to ob
 {_section(SceneMsg, ex, "Scene")}
 {_section(SceneObject, ex)}
 {_section(SceneSlot, ex)}
+{_section(Cue, ex)}
 {_section(Intent, ex)}
 {_section(ControllerMsg, ex, "Controller")}
 {_section(RobotMsg, ex, "Robot")}
 {_section(Gripper, ex)}
 {_section(Error, ex)}
+## Data collection (`ahead collect`)
+
+A server started with `ahead collect` records a dataset (paper III-B.2) instead of driving a robot.
+Its `welcome` has `mode: "collect"`, and after the `scene` it sends a `cue`. A headset app for it:
+
+1. shows the cued target object (a red sphere above it; other objects grey spheres) and the cued slot
+   (red; other slots cyan), and the cue's `message`;
+2. on a left-hand pinch while `idle`, sends `event` `trial_start` (the cue turns `recording`: turn the
+   target sphere green);
+3. streams frames as always, and the right hand's `grasp`, `slot_entry` (turn the slot green) and
+   `release` events; the `release` ends the recording and the cue turns `confirm` (orange);
+4. on a left-hand pinch while `confirm`, sends `trial_redo` (the same trial again); on a left-hand
+   grasp, `trial_advance` (the next trial; a new `scene` message arrives when the scene changes);
+5. stops when the cue is `done`.
+
+A `trial_redo` while `recording` abandons the take. `trial_*` events sent to a server that is not
+collecting are refused with `invalid_event`.
+
 ## Errors
 
 A message that breaks the protocol is answered with an `error` and dropped; the connection stays open

@@ -16,9 +16,9 @@ from typing import Annotated, Literal
 
 from pydantic import AfterValidator, BaseModel, ConfigDict, Field
 
-PROTOCOL_VERSION = "1.0"
+PROTOCOL_VERSION = "1.1"  # 1.1 added data collection: the cue message and the trial_* event kinds
 PROTOCOL_MAJOR = 1
-PROTOCOL_MINOR = 0
+PROTOCOL_MINOR = 1
 
 # Bounds that no real headset produces: a value outside them is a bug on the client, not motion.
 MAX_ABS_POSITION_M = 10.0
@@ -123,7 +123,11 @@ class Event(_ClientMessage):
 
     type: Literal["event"] = "event"
     t: Timestamp
-    kind: Literal["grasp", "release", "slot_entry"]
+    kind: Literal["grasp", "release", "slot_entry", "trial_start", "trial_redo", "trial_advance"] = Field(
+        description="grasp/release/slot_entry from the interaction; trial_start (left-hand pinch), "
+        "trial_redo (left-hand pinch after a trial) and trial_advance (left-hand grasp) drive data "
+        "collection and are only accepted by `ahead collect`"
+    )
     object_id: Identifier | None = Field(
         default=None, description="the grasped or released object (required for grasp and release)"
     )
@@ -169,6 +173,9 @@ class Welcome(_Message):
     robot: str | None = Field(description="the robot plugin, or null when the server runs without a robot")
     max_message_bytes: int
     max_rate_hz: float = Field(description="sustained message rate above which messages are dropped")
+    mode: Literal["serve", "collect"] = Field(
+        default="serve", description="collect: the server cues trials with `cue` messages (since 1.1)"
+    )
 
 
 class SceneObject(_Message):
@@ -190,6 +197,25 @@ class SceneMsg(_Message):
     type: Literal["scene"] = "scene"
     objects: list[SceneObject] = Field(max_length=10)
     slots: list[SceneSlot] = Field(max_length=10)
+
+
+class Cue(_Message):
+    """Data collection (``ahead collect``, since 1.1): the trial to perform and the collection state.
+
+    Show the target object (e.g. a red sphere above it) and the target slot (a red highlight).
+    ``idle``: waiting for ``trial_start``; ``recording``: the trial is being recorded until the
+    release; ``confirm``: recorded, waiting for ``trial_redo`` or ``trial_advance``; ``done``: finished.
+    """
+
+    type: Literal["cue"] = "cue"
+    state: Literal["idle", "recording", "confirm", "done"]
+    scene_index: int
+    trial_index: int = Field(description="trial within the current scene")
+    trials_done: int
+    trials_total: int
+    object_id: str | None
+    slot_id: str | None
+    message: str = Field(description="an instruction to show the operator")
 
 
 class Intent(_Message):
@@ -245,5 +271,5 @@ class Error(_Message):
 
 
 ServerMessage = Annotated[
-    Welcome | SceneMsg | Intent | ControllerMsg | RobotMsg | Error, Field(discriminator="type")
+    Welcome | SceneMsg | Cue | Intent | ControllerMsg | RobotMsg | Error, Field(discriminator="type")
 ]

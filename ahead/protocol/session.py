@@ -71,6 +71,7 @@ class ConnectionRules:
         object_ids: Callable[[], Collection[str]],
         slot_ids: Callable[[], Collection[str]],
         now: float,
+        collect: bool = False,
     ) -> None:
         self.state = State.AWAITING_HELLO
         self.hello: Hello | None = None
@@ -82,6 +83,7 @@ class ConnectionRules:
         self._last_frame_t = -1.0
         self._last_event_t = -1.0
         self.holding: str | None = None  # the object between grasp and release
+        self._collect = collect  # data-collection server: trial_* events are allowed
 
     @property
     def role(self) -> Literal["controller", "observer"]:
@@ -182,7 +184,16 @@ class ConnectionRules:
 
     def _check_event(self, event: Event) -> None:
         self._check_time(event.t, self._last_event_t, "event")
-        if event.kind in ("grasp", "release"):
+        if event.kind.startswith("trial_"):
+            if not self._collect:
+                raise ProtocolError(
+                    "invalid_event",
+                    f"{event.kind} is only accepted by a data-collection server (ahead collect)",
+                    "kind",
+                )
+            if event.kind == "trial_redo":
+                self.holding = None  # a redo abandons whatever the hand was doing
+        elif event.kind in ("grasp", "release"):
             if event.object_id is None:
                 raise ProtocolError("invalid_field", f"{event.kind} needs an object_id", "object_id")
             self._check_id("object", event.object_id, "object_id")

@@ -62,7 +62,11 @@ class Recorder:
         metadata: Mapping[str, str] | None = None,
         clock: Callable[[], int] = time.time_ns,
         overwrite: bool = False,
+        compress: bool = False,
     ) -> None:
+        """``compress=True`` writes zstd-compressed chunks (about 10x smaller): for files written in one
+        go, such as dataset episodes. It gives up the crash guarantee above, since a chunk reaches the
+        file only when it is complete."""
         if not flush_interval_s >= 0:  # also rejects NaN
             raise RecordingError(f"flush_interval_s must be >= 0 seconds, got {flush_interval_s!r}")
         meta = dict(metadata or {})
@@ -101,8 +105,8 @@ class Recorder:
         try:
             self._writer = Writer(
                 self._file,
-                use_chunking=False,
-                compression=CompressionType.NONE,
+                use_chunking=compress,
+                compression=CompressionType.ZSTD if compress else CompressionType.NONE,
             )
             self._writer.start(profile="", library=f"ahead {__version__}")
             self._writer.add_metadata(METADATA_NAME, meta)

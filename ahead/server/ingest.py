@@ -61,6 +61,7 @@ class _Connection:
             object_ids=lambda: service.scene.object_ids,
             slot_ids=lambda: service.scene.slot_ids,
             now=time.monotonic(),
+            collect=service.collect is not None,
         )
         self.session: Session | None = None
         self.observer = False
@@ -111,7 +112,7 @@ class _Connection:
         if isinstance(msg, Frame):
             self.service.counters["frames"] += 1
             self._record("/frame", msg, publish_time_ns=int(msg.t * 1e9))
-            await self.service.pipeline.submit(FrameIn(frame_to_sample(msg), received_ns))
+            await self.service.pipeline.submit(FrameIn(msg, frame_to_sample(msg), received_ns))
         elif isinstance(msg, Event):
             self._record("/event", msg, publish_time_ns=int(msg.t * 1e9))
             await self.service.pipeline.submit(EventIn(msg, received_ns))

@@ -22,15 +22,26 @@ from pydantic import BaseModel
 from websockets.asyncio.server import Server, ServerConnection
 
 from ahead import __version__
+from ahead.collect.stage import CollectStage
 from ahead.config import AheadConfig
 from ahead.core.scene import Scene
 from ahead.errors import RecordingError
 from ahead.pipeline import Pipeline, Stage
-from ahead.pipeline.items import IntentOut, SessionEnded, SessionStarted
+from ahead.pipeline.items import IntentOut, SceneChanged, SessionEnded, SessionStarted
 from ahead.pipeline.stages import IntentStage, ResampleStage, RobotStage, TransformStage
 from ahead.plugins import INTENT, ROBOT, IntentPlugin, RobotPlugin
 from ahead.protocol.convert import scene_to_msg
-from ahead.protocol.messages import PROTOCOL_VERSION, Hello, SceneMsg, Welcome, WindowSpec
+from ahead.protocol.messages import (
+    PROTOCOL_VERSION,
+    ControllerMsg,
+    Cue,
+    Error,
+    Hello,
+    RobotMsg,
+    SceneMsg,
+    Welcome,
+    WindowSpec,
+)
 from ahead.recording import Recorder
 from ahead.scene_io import load_scene
 
@@ -72,8 +83,14 @@ def _close(recorder: Recorder) -> None:
 class Service:
     """Use as ``async with Service(config) as service: await service.serve_forever()``."""
 
-    def __init__(self, config: AheadConfig, *, scene: Scene | None = None) -> None:
+    def __init__(
+        self, config: AheadConfig, *, scene: Scene | None = None, collect: CollectStage | None = None
+    ) -> None:
         self.config = config
+        # Data-collection mode: the collector runs first and owns the scene (it changes per block).
+        self.collect = collect
+        if collect is not None:
+            scene = collect.collector.scene
         if scene is None:
             scene = load_scene(config.scene) if config.scene is not None else Scene()
         self.scene = scene
@@ -85,6 +102,7 @@ class Service:
         self.robot: RobotPlugin | None = ROBOT.create(robot_config) if robot_config else None
         w = config.window
         stages: list[Stage] = [
+            *([collect] if collect is not None else []),
             ResampleStage(w.frames, w.seconds, w.max_gap_s),
             TransformStage(scene),
             IntentStage(self.intent, scene),
@@ -183,6 +201,7 @@ class Service:
             robot=self.robot.name if self.robot else None,
             max_message_bytes=s.max_message_bytes,
             max_rate_hz=s.max_rate_hz,
+            mode="collect" if self.collect is not None else "serve",
         )
 
     async def open_session(self, hello: Hello, connection: ServerConnection) -> Session:
@@ -246,14 +265,23 @@ class Service:
             session = self._sessions.pop(item.session_id, None)
             if session is not None:
                 session.close_recording()
-        elif isinstance(item, BaseModel) and getattr(item, "type", None) in ("controller", "robot"):
-            data = item.model_dump_json()
-            session = self._sink_session
-            if session is not None:
-                with contextlib.suppress(Exception):
-                    await session.connection.send(data)
-                session.record(f"/{item.type}", item)  # type: ignore[attr-defined]
-            self.broadcast_observers(data)
+        elif isinstance(item, SceneChanged):
+            # The scene the ingest checks ids against, and what every client is told.
+            self.scene = item.scene
+            self.scene_msg = scene_to_msg(item.scene)
+            await self._publish(self.scene_msg)
+        elif isinstance(item, Cue | ControllerMsg | RobotMsg | Error):
+            await self._publish(item)
+
+    async def _publish(self, message: BaseModel) -> None:
+        """Send a server message to the controller and the observers, and record it."""
+        data = message.model_dump_json()
+        session = self._sink_session
+        if session is not None:
+            with contextlib.suppress(Exception):  # a closing socket must not stall the pipeline
+                await session.connection.send(data)
+            session.record(f"/{message.type}", message)  # type: ignore[attr-defined]
+        self.broadcast_observers(data)
 
     def broadcast_observers(self, data: str) -> None:
         for ws in list(self.observers):

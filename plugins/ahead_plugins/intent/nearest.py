@@ -25,11 +25,22 @@ class NearestIntent(IntentPlugin):
 
     def predict(self, features: Features, phase: Phase) -> npt.NDArray[np.float64]:
         if phase is Phase.OBJECT:
-            centroids, mask = features.objects[:, :3], features.object_mask
+            entities, mask = features.objects, features.object_mask
         else:
-            centroids, mask = features.slots[:, :3], features.slot_mask
-        valid = centroids[mask]
-        probs = np.zeros(len(valid))
-        if len(valid):
-            probs[int(np.argmin(np.linalg.norm(valid - features.palm, axis=1)))] = 1.0
-        return probs
+            entities, mask = features.slots, features.slot_mask
+        # A handful of candidates: plain float arithmetic on the centroids costs less than numpy calls.
+        # Squared distances (in double precision, from the float32 features) rank like distances. As
+        # with argmin, the first of equally near candidates wins, and a NaN distance wins outright.
+        px, py, pz = features.palm.tolist()
+        best, best_d = -1, 0.0
+        count = 0
+        for keep, (x, y, z) in zip(mask.tolist(), entities[:, :3].tolist(), strict=True):
+            if keep:
+                d = (x - px) * (x - px) + (y - py) * (y - py) + (z - pz) * (z - pz)
+                if best < 0 or d < best_d or (d != d and best_d == best_d):
+                    best, best_d = count, d
+                count += 1
+        probs = [0.0] * count
+        if count:
+            probs[best] = 1.0
+        return np.array(probs)

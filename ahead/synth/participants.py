@@ -1,0 +1,294 @@
+"""Synthetic participants: the per-person parameters of the operator model (``ahead.synth.operator``).
+
+The paper's dataset has five right-handed participants (3 male, 2 female, III-B). ``PARTICIPANTS``
+holds five clearly distinct synthetic people with the same mix, and ``random_participant`` draws new
+ones from population ranges that cover and exceed them, for training on many more "people" than five.
+Every field is a per-person mean; the operator model adds trial-to-trial variability around it. See
+``docs/operator.md`` for the model and the motor-control findings behind each parameter.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+
+import numpy as np
+
+
+@dataclass(frozen=True)
+class Participant:
+    id: str
+    speed: float  # movement-time scale (1.0 = average; < 1 faster)
+    curvature: float  # lateral/vertical bow of reaches, metres of bow per metre of path (~0.05-0.2)
+    transport_curvature: float  # the same for transports (larger: transport paths vary more)
+    head_lead_s: float  # how long the head starts turning toward a new target before the hand moves
+    head_gain: float  # fraction of the gaze shift the head takes (0.3-0.8); the eyes do the rest
+    hesitation_rate: float  # probability per reach of first heading toward a distractor near the target
+    correction_rate: float  # probability per movement of a late corrective sub-movement
+    reaction_s: float  # mean delay from the start cue to movement onset
+    hand_scale: float  # hand size (0.9-1.1; 1.0 = 0.185 m hand length)
+    tremor_m: float  # physiological tremor amplitude (8-12 Hz), metres
+    tracking_noise_m: float  # headset joint tracking noise SD, metres
+    dropout_rate: float  # probability per second of a short hand-tracking dropout
+    lift_m: float  # how high the held object is lifted over the straight transport path
+    # --- what else the model needs
+    transport_speed: float = 1.0  # movement-time scale of transports relative to reaches
+    overshoot_rate: float = 0.2  # probability per transport of overshooting the slot and coming back
+    mt_variability: float = 0.12  # trial-to-trial log-SD of movement times
+    peak_velocity_time: float = 0.45  # fraction of a sub-movement at which the hand speed peaks
+    aperture_margin_m: float = 0.03  # peak grip aperture minus the grasped width
+    aperture_peak_time: float = 0.65  # fraction of the reach at which the grip aperture peaks
+    grasp_pitch_deg: float = 50.0  # fingers pointing this far below horizontal at the grasp
+    grip_tilt_deg: float = 10.0  # the thumb end of the grip axis this far above the index end at a grasp
+    object_yaw_weight: float = 0.75  # how far the hand yaw follows the object's faces (vs. the arm)
+    grip_curl: float = 0.3  # middle/ring/little finger curl while holding (0: whole-hand grasp)
+    grasp_dwell_s: float = 0.3  # from the grasp event to the start of the transport
+    settle_s: float = 0.35  # from arriving at the slot to the release
+    gaze_to_slot_s: float = 0.0  # when the gaze leaves the object for the slot, relative to the grasp
+    scan_rate: float = 0.2  # probability of first glancing at another object (visual search)
+    eye_height_m: float = 0.47  # eyes above the table with the head in its neutral posture
+    seat_z_m: float = -0.65  # where the eyes are along z (the operator at the near edge)
+    lean_gain: float = 0.7  # fraction of a reach beyond comfortable arm's length the trunk takes
+    rest_height_m: float = 0.2  # palm height above the table at rest
+
+
+# Five distinct people (3 male, 2 female hands, as in the paper). Means of the synthetic trial
+# durations (start cue to release) are in docs/operator.md; together they average ~3.7 s (III-B.2).
+PARTICIPANTS: dict[str, Participant] = {
+    # Fast and direct: short reaction, straight quick reaches, few corrections, early release.
+    "p1": Participant(
+        id="p1",
+        speed=0.85,
+        curvature=0.05,
+        transport_curvature=0.10,
+        head_lead_s=0.30,
+        head_gain=0.55,
+        hesitation_rate=0.04,
+        correction_rate=0.10,
+        reaction_s=0.45,
+        hand_scale=1.05,
+        tremor_m=0.0006,
+        tracking_noise_m=0.0020,
+        dropout_rate=0.02,
+        lift_m=0.06,
+        transport_speed=0.95,
+        overshoot_rate=0.15,
+        mt_variability=0.08,
+        peak_velocity_time=0.47,
+        aperture_margin_m=0.025,
+        aperture_peak_time=0.62,
+        grasp_pitch_deg=45.0,
+        grip_tilt_deg=8.0,
+        object_yaw_weight=0.7,
+        grip_curl=0.2,
+        grasp_dwell_s=0.22,
+        settle_s=0.28,
+        gaze_to_slot_s=-0.05,
+        scan_rate=0.10,
+        eye_height_m=0.50,
+        seat_z_m=-0.62,
+        lean_gain=0.75,
+        rest_height_m=0.18,
+    ),
+    # Slow and careful: long reaction, slow movements with many corrections, wide safety margin.
+    "p2": Participant(
+        id="p2",
+        speed=1.3,
+        curvature=0.10,
+        transport_curvature=0.16,
+        head_lead_s=0.50,
+        head_gain=0.50,
+        hesitation_rate=0.08,
+        correction_rate=0.40,
+        reaction_s=0.85,
+        hand_scale=0.93,
+        tremor_m=0.0008,
+        tracking_noise_m=0.0025,
+        dropout_rate=0.03,
+        lift_m=0.10,
+        transport_speed=1.05,
+        overshoot_rate=0.12,
+        mt_variability=0.10,
+        peak_velocity_time=0.40,
+        aperture_margin_m=0.035,
+        aperture_peak_time=0.60,
+        grasp_pitch_deg=55.0,
+        grip_tilt_deg=12.0,
+        object_yaw_weight=0.85,
+        grip_curl=0.35,
+        grasp_dwell_s=0.40,
+        settle_s=0.55,
+        gaze_to_slot_s=0.10,
+        scan_rate=0.20,
+        eye_height_m=0.42,
+        seat_z_m=-0.68,
+        lean_gain=0.60,
+        rest_height_m=0.20,
+    ),
+    # Head-leading: turns the head early and far toward each target, and looks ahead to the slot.
+    "p3": Participant(
+        id="p3",
+        speed=1.0,
+        curvature=0.08,
+        transport_curvature=0.14,
+        head_lead_s=0.75,
+        head_gain=0.80,
+        hesitation_rate=0.06,
+        correction_rate=0.20,
+        reaction_s=0.95,
+        hand_scale=1.0,
+        tremor_m=0.0007,
+        tracking_noise_m=0.0022,
+        dropout_rate=0.03,
+        lift_m=0.08,
+        transport_speed=1.0,
+        overshoot_rate=0.20,
+        mt_variability=0.10,
+        peak_velocity_time=0.45,
+        aperture_margin_m=0.030,
+        aperture_peak_time=0.66,
+        grasp_pitch_deg=50.0,
+        grip_tilt_deg=10.0,
+        object_yaw_weight=0.75,
+        grip_curl=0.30,
+        grasp_dwell_s=0.30,
+        settle_s=0.35,
+        gaze_to_slot_s=-0.15,
+        scan_rate=0.15,
+        eye_height_m=0.52,
+        seat_z_m=-0.64,
+        lean_gain=0.80,
+        rest_height_m=0.22,
+    ),
+    # Hesitant: often heads for a neighbouring object first, curved paths, many corrections, searches.
+    "p4": Participant(
+        id="p4",
+        speed=1.1,
+        curvature=0.15,
+        transport_curvature=0.22,
+        head_lead_s=0.35,
+        head_gain=0.40,
+        hesitation_rate=0.35,
+        correction_rate=0.30,
+        reaction_s=0.75,
+        hand_scale=0.90,
+        tremor_m=0.0010,
+        tracking_noise_m=0.0025,
+        dropout_rate=0.04,
+        lift_m=0.07,
+        transport_speed=1.1,
+        overshoot_rate=0.30,
+        mt_variability=0.15,
+        peak_velocity_time=0.43,
+        aperture_margin_m=0.030,
+        aperture_peak_time=0.68,
+        grasp_pitch_deg=52.0,
+        grip_tilt_deg=6.0,
+        object_yaw_weight=0.8,
+        grip_curl=0.25,
+        grasp_dwell_s=0.35,
+        settle_s=0.45,
+        gaze_to_slot_s=0.05,
+        scan_rate=0.35,
+        eye_height_m=0.45,
+        seat_z_m=-0.66,
+        lean_gain=0.65,
+        rest_height_m=0.17,
+    ),
+    # Noisy tracking, large hand: jittery joints, frequent dropouts, strong tremor, little head motion.
+    "p5": Participant(
+        id="p5",
+        speed=0.95,
+        curvature=0.09,
+        transport_curvature=0.18,
+        head_lead_s=0.25,
+        head_gain=0.30,
+        hesitation_rate=0.08,
+        correction_rate=0.20,
+        reaction_s=0.60,
+        hand_scale=1.10,
+        tremor_m=0.0015,
+        tracking_noise_m=0.0050,
+        dropout_rate=0.25,
+        lift_m=0.12,
+        transport_speed=0.9,
+        overshoot_rate=0.25,
+        mt_variability=0.12,
+        peak_velocity_time=0.46,
+        aperture_margin_m=0.040,
+        aperture_peak_time=0.70,
+        grasp_pitch_deg=40.0,
+        grip_tilt_deg=15.0,
+        object_yaw_weight=0.65,
+        grip_curl=0.45,
+        grasp_dwell_s=0.25,
+        settle_s=0.30,
+        gaze_to_slot_s=0.20,
+        scan_rate=0.20,
+        eye_height_m=0.55,
+        seat_z_m=-0.70,
+        lean_gain=0.70,
+        rest_height_m=0.24,
+    ),
+}
+
+# Population ranges for random participants (uniform unless noted): they cover p1-p5 and go beyond.
+POPULATION: dict[str, tuple[float, float]] = {
+    "speed": (0.7, 1.5),  # log-uniform
+    "curvature": (0.02, 0.22),
+    "transport_curvature": (0.06, 0.30),
+    "head_lead_s": (0.15, 0.90),
+    "head_gain": (0.25, 0.85),
+    "hesitation_rate": (0.0, 0.40),
+    "correction_rate": (0.05, 0.50),
+    "reaction_s": (0.35, 1.10),
+    "hand_scale": (0.88, 1.12),
+    "tremor_m": (0.0003, 0.0020),
+    "tracking_noise_m": (0.0010, 0.0060),
+    "dropout_rate": (0.0, 0.30),
+    "lift_m": (0.04, 0.15),
+    "transport_speed": (0.85, 1.15),
+    "overshoot_rate": (0.05, 0.35),
+    "mt_variability": (0.06, 0.18),
+    "peak_velocity_time": (0.38, 0.50),
+    "aperture_margin_m": (0.018, 0.045),
+    "aperture_peak_time": (0.58, 0.74),
+    "grasp_pitch_deg": (35.0, 62.0),
+    "grip_tilt_deg": (0.0, 22.0),
+    "object_yaw_weight": (0.55, 0.95),
+    "grip_curl": (0.1, 0.55),
+    "grasp_dwell_s": (0.15, 0.45),
+    "settle_s": (0.15, 0.65),
+    "gaze_to_slot_s": (-0.25, 0.25),
+    "scan_rate": (0.05, 0.40),
+    "eye_height_m": (0.40, 0.56),
+    "seat_z_m": (-0.72, -0.60),
+    "lean_gain": (0.5, 0.9),
+    "rest_height_m": (0.15, 0.26),
+}
+_LOG_UNIFORM = frozenset({"speed"})
+
+
+def random_participant(rng: np.random.Generator, id: str = "random") -> Participant:
+    """A new person drawn from ``POPULATION`` (every parameter independently)."""
+    values: dict[str, float] = {}
+    for name, (lo, hi) in POPULATION.items():
+        if name in _LOG_UNIFORM:
+            values[name] = float(np.exp(rng.uniform(np.log(lo), np.log(hi))))
+        else:
+            values[name] = float(rng.uniform(lo, hi))
+    return Participant(id=id, **values)
+
+
+_RANDOM = re.compile(r"^random:(\d+)$")
+
+
+def participant(name: str) -> Participant:
+    """``"p1"``..``"p5"``, or ``"random:<seed>"`` for a reproducible draw from the population."""
+    if name in PARTICIPANTS:
+        return PARTICIPANTS[name]
+    m = _RANDOM.match(name)
+    if m:
+        return random_participant(np.random.default_rng(int(m.group(1))), id=name)
+    valid = ", ".join([*PARTICIPANTS, "random:<seed>"])
+    raise ValueError(f"unknown participant {name!r}; valid names are {valid}")
