@@ -180,7 +180,7 @@ class IntentStage(Stage):
         if isinstance(item, EventIn):
             if item.event.kind == "grasp":
                 self.phase = Phase.SLOT
-            elif item.event.kind == "release":
+            elif item.event.kind in ("release", "trial_redo"):  # a redo abandons the held object too
                 self.phase = Phase.OBJECT
         elif isinstance(item, SceneChanged):
             self.scene = item.scene

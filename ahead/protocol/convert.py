@@ -2,18 +2,16 @@
 
 from __future__ import annotations
 
-from itertools import chain
 from operator import itemgetter
 
 import numpy as np
 
-from ahead.core.hand import JOINTS21, NUM_OPENXR_JOINTS
+from ahead.core.hand import JOINTS21
 from ahead.core.resampler import Sample
 from ahead.core.scene import Scene
 from ahead.protocol.messages import Frame, SceneMsg, SceneObject, SceneSlot
 
-_USED = itemgetter(*JOINTS21)
-_JOINT_VALUES = 3 * NUM_OPENXR_JOINTS
+_USED = itemgetter(*JOINTS21)  # the model's 21 joints, in plain Python (no numpy call)
 
 
 def frame_to_sample(frame: Frame) -> Sample:
@@ -23,26 +21,12 @@ def frame_to_sample(frame: Frame) -> Sample:
         # The model needs every one of its 21 joints; an untracked metacarpal does not matter.
         tracked = all(_USED(joint_tracked))
     head = frame.head
-    if len(frame.joints) != NUM_OPENXR_JOINTS:  # not a validated frame: the resampler will say so
-        return Sample(
-            t=frame.t,
-            joints=np.asarray(frame.joints, dtype=np.float64),
-            hand_tracked=tracked,
-            head_position=np.asarray(head.position, dtype=np.float64),
-            head_rotation=np.asarray(head.rotation, dtype=np.float64),
-        )
-    # One array for the whole frame (one numpy call instead of three); the fields are views of it.
-    values = np.fromiter(
-        chain(chain.from_iterable(frame.joints), head.position, head.rotation),
-        np.float64,
-        _JOINT_VALUES + 7,
-    )
     return Sample(
         t=frame.t,
-        joints=values[:_JOINT_VALUES].reshape(NUM_OPENXR_JOINTS, 3),
+        joints=np.asarray(frame.joints, dtype=np.float64),
         hand_tracked=tracked,
-        head_position=values[_JOINT_VALUES : _JOINT_VALUES + 3],
-        head_rotation=values[_JOINT_VALUES + 3 :],
+        head_position=np.asarray(head.position, dtype=np.float64),
+        head_rotation=np.asarray(head.rotation, dtype=np.float64),
     )
 
 
