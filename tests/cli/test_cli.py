@@ -150,3 +150,30 @@ def test_sigkill_leaves_a_readable_recording(tmp_path: Path, trial_messages: Any
     # Everything the server received up to ~1 s before the kill is on disk.
     assert killed_at - frames_read[-1].log_time_ns / 1e9 < 1.0
     assert len(frames_read) >= 60
+
+
+def test_dataset_generate_info_plot(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    out = tmp_path / "ds"
+    args = ["dataset", "generate", "--participants", "p1,random:3", "--scenes", "2", "--trials", "2"]
+    assert main([*args, "--out", str(out), "--workers", "1"]) == 0
+    assert "wrote 8 episodes" in capsys.readouterr().out
+    assert main(["dataset", "info", str(out)]) == 0
+    assert "8 episodes from 2 participants" in capsys.readouterr().out
+    assert main(["dataset", "plot", str(out), "--participant", "random:3"]) == 0
+    png = out / "plots" / "episodes.png"
+    assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    # Generating into an existing dataset is refused rather than mixed.
+    assert main([*args, "--out", str(out)]) == 2
+    assert "already holds a dataset" in capsys.readouterr().err
+
+
+def test_operator_command_against_a_server(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    proc, url = _start_server(tmp_path)
+    try:
+        assert main(["operator", "--url", url, "--participant", "p5", "--trials", "2", "--speed", "0"]) == 0
+    finally:
+        proc.send_signal(signal.SIGTERM)
+        proc.communicate(timeout=10)
+    out = capsys.readouterr().out
+    assert "simulated quest (p5, natural) on a serve server: 2 trials" in out
+    assert "0 errors" in out
