@@ -64,6 +64,9 @@ class Scene:
     # Pre-computed world-frame descriptors, (N, 27) and (M, 4): the transform uses them every frame.
     object_descriptors: FloatArray = field(init=False, repr=False, compare=False)
     slot_descriptors: FloatArray = field(init=False, repr=False, compare=False)
+    # The ids in scene order, read on every frame by the intent stage.
+    object_ids: tuple[str, ...] = field(init=False, repr=False, compare=False)
+    slot_ids: tuple[str, ...] = field(init=False, repr=False, compare=False)
 
     def __post_init__(self) -> None:
         for kind, items in (("objects", self.objects), ("slots", self.slots)):
@@ -76,14 +79,8 @@ class Scene:
         slot = np.array([s.descriptor() for s in self.slots]).reshape(-1, SLOT_DIM)
         object.__setattr__(self, "object_descriptors", obj)
         object.__setattr__(self, "slot_descriptors", slot)
-
-    @property
-    def object_ids(self) -> tuple[str, ...]:
-        return tuple(o.id for o in self.objects)
-
-    @property
-    def slot_ids(self) -> tuple[str, ...]:
-        return tuple(s.id for s in self.slots)
+        object.__setattr__(self, "object_ids", tuple(o.id for o in self.objects))
+        object.__setattr__(self, "slot_ids", tuple(s.id for s in self.slots))
 
     @staticmethod
     def cuboid(id: str, position: object, size: object, rotation: object = (0, 0, 0, 1)) -> Cuboid:

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Sequence
+from collections.abc import Sequence
 
 import numpy as np
 
@@ -23,57 +23,6 @@ from ahead.pipeline.items import (
 from ahead.pipeline.runner import Stage
 from ahead.plugins import IntentPlugin, Phase, RobotPlugin
 from ahead.protocol.messages import Intent
-
-_ZERO_ONE = frozenset((0.0, 1.0))  # values that round(6) leaves as they are (-0.0 included)
-
-
-def _round6(values: list[float]) -> list[float] | None:
-    """``np.round(values, 6)`` for finite values, in plain floats (None if any is not finite).
-
-    numpy rounds as ``rint(v * 1e6) / 1e6``; Python's ``round`` is the same half-to-even rint, and
-    the sign is restored so that a tiny negative value still rounds to -0.0.
-    """
-    try:
-        return [math.copysign(round(abs(v) * 1e6) / 1e6, v) for v in values]
-    except (OverflowError, ValueError):
-        return None
-
-
-def _intent_constructor() -> Callable[..., Intent]:
-    """``Intent.model_construct`` for the hot path, without its generic per-field loop.
-
-    The result is what ``model_construct(**values)`` builds when ``values`` holds every required field:
-    the fields in declaration order with defaults filled in, the given names as the fields set, no
-    extra and no private values. Should ``Intent`` grow anything that needs the generic path (aliases,
-    default factories, private attributes, a post-init hook), that path is used instead.
-    """
-    fields = Intent.model_fields
-    if (
-        Intent.__pydantic_post_init__
-        or Intent.__private_attributes__
-        or Intent.__pydantic_root_model__
-        or Intent.model_config.get("extra") == "allow"
-        or any(f.alias or f.validation_alias or f.default_factory for f in fields.values())
-    ):
-        return Intent.model_construct
-    template = {name: None if f.is_required() else f.default for name, f in fields.items()}
-    new = object.__new__
-    setattr_ = object.__setattr__
-
-    def construct(**values: object) -> Intent:
-        m = new(Intent)
-        d = template.copy()
-        d.update(values)
-        setattr_(m, "__dict__", d)
-        setattr_(m, "__pydantic_fields_set__", set(values))
-        setattr_(m, "__pydantic_extra__", None)
-        setattr_(m, "__pydantic_private__", None)
-        return m
-
-    return construct
-
-
-_construct_intent = _intent_constructor()
 
 
 class ResampleStage(Stage):
@@ -126,15 +75,9 @@ class IntentStage(Stage):
         self.plugin = plugin
         self.scene = scene
         self.phase = Phase.OBJECT
-        self._ids_of: Scene | None = None  # the scene whose ids _ids holds
-        self._ids: tuple[tuple[str, ...], tuple[str, ...]] = ((), ())
 
     def candidates(self) -> tuple[str, ...]:
-        scene = self.scene
-        if scene is not self._ids_of:  # scenes are immutable: their ids are computed once
-            self._ids = (scene.object_ids, scene.slot_ids)
-            self._ids_of = scene
-        return self._ids[0] if self.phase is Phase.OBJECT else self._ids[1]
+        return self.scene.object_ids if self.phase is Phase.OBJECT else self.scene.slot_ids
 
     async def process(self, item: object) -> Sequence[object]:
         if isinstance(item, FeaturesReady):
@@ -145,28 +88,25 @@ class IntentStage(Stage):
                     f"intent plugin {self.plugin.name!r} returned {probs.shape[0] if probs.ndim else 0} "
                     f"probabilities for {len(ids)} {self.phase.value} candidates"
                 )
-            # The message carries probs.round(6).tolist() and the id at np.argmax(probs), computed on
-            # plain floats where that gives the same values: always for finite probabilities.
-            values = probs.tolist()
-            rounded = values if _ZERO_ONE.issuperset(values) else _round6(values)  # one-hot: as is
-            if rounded is None:  # a NaN or an infinity: numpy's rounding and argmax say what to send
-                rounded = probs.round(6).tolist()
-                top1 = ids[int(np.argmax(probs))] if ids else None
-            else:
-                top1 = ids[values.index(max(values))] if ids else None  # the first maximum, as argmax
+            values = probs.tolist()  # plain floats: cheaper than numpy for a handful of values
+            if not all(math.isfinite(v) for v in values):
+                raise ValueError(
+                    f"intent plugin {self.plugin.name!r} returned non-finite probabilities {values}"
+                )
+            top1 = ids[values.index(max(values))] if ids else None  # the first maximum, as argmax
             # Built from values this stage checked above: skip re-validating them on the hot path.
-            msg = _construct_intent(
+            msg = Intent.model_construct(
                 t=item.features.t,
                 phase=self.phase.value,
                 ready=True,
                 candidates=list(ids),
-                probs=rounded,
+                probs=[round(v, 6) for v in values],
                 top1=top1,
                 plugin=self.plugin.name,
             )
             return (IntentOut(msg, item.received_ns), item)
         if isinstance(item, WindowHeld):
-            msg = _construct_intent(
+            msg = Intent.model_construct(
                 t=item.hold.t,
                 phase=self.phase.value,
                 ready=False,
