@@ -17,7 +17,7 @@ from typing import Any, Literal
 
 from pydantic import BaseModel
 from websockets.asyncio.client import ClientConnection, connect
-from websockets.exceptions import ConnectionClosed
+from websockets.exceptions import ConnectionClosed, InvalidHandshake, InvalidURI
 
 from ahead import __version__
 from ahead.errors import AheadError
@@ -77,7 +77,12 @@ class HeadsetClient:
 
     async def open(self, timeout: float = 5.0) -> None:
         """Connect, say hello and wait for the welcome and the scene."""
-        self.ws = await connect(self.url, ssl=self._ssl, compression=None, max_size=1 << 22)
+        try:
+            self.ws = await connect(self.url, ssl=self._ssl, compression=None, max_size=1 << 22)
+        except (OSError, ValueError, InvalidURI, InvalidHandshake) as exc:
+            raise ClientError(
+                f"cannot connect to {self.url!r}: {exc}; is `ahead serve` (or `ahead collect`) running there?"
+            ) from None
         await self.ws.send(self.hello.model_dump_json(exclude_none=True))
         async with asyncio.timeout(timeout):
             while self.received.welcome is None or self.received.scene is None:

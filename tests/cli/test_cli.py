@@ -177,3 +177,9 @@ def test_operator_command_against_a_server(tmp_path: Path, capsys: pytest.Captur
     out = capsys.readouterr().out
     assert "simulated quest (p5, natural) on a serve server: 2 trials" in out
     assert "0 errors" in out
+
+
+@pytest.mark.parametrize("url", ["ws://127.0.0.1:1", "ws://127.0.0.1:99999", "http://127.0.0.1:8765"])
+def test_operator_with_a_bad_url_is_a_clear_error(url: str, capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["operator", "--url", url, "--trials", "1"]) == 2
+    assert "cannot connect to" in capsys.readouterr().err
