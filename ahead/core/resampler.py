@@ -43,11 +43,7 @@ _Orientation = tuple[float, float, float, float, float, float, float]
 _Weights = tuple[FloatArray, "memoryview[float]", "memoryview[float]"]
 
 
-# Sample and Window are made once per frame. Their __init__ is the frozen dataclass's, written out: plain
-# stores into the instance dict instead of one object.__setattr__ call per field.
-
-
-@dataclass(frozen=True, eq=False, init=False)
+@dataclass(frozen=True, eq=False)
 class Sample:
     """One raw headset frame as the core sees it (world frame, metres, seconds)."""
 
@@ -57,23 +53,8 @@ class Sample:
     head_position: FloatArray  # (3,)
     head_rotation: FloatArray  # (4,) unit quaternion x, y, z, w
 
-    def __init__(
-        self,
-        t: float,
-        joints: FloatArray,
-        hand_tracked: bool,
-        head_position: FloatArray,
-        head_rotation: FloatArray,
-    ) -> None:
-        d = self.__dict__
-        d["t"] = t
-        d["joints"] = joints
-        d["hand_tracked"] = hand_tracked
-        d["head_position"] = head_position
-        d["head_rotation"] = head_rotation
 
-
-@dataclass(frozen=True, eq=False, init=False)
+@dataclass(frozen=True, eq=False)
 class Window:
     """Exactly T frames, uniformly spaced in time, ending at the newest sample."""
 
@@ -82,21 +63,6 @@ class Window:
     head_position: FloatArray  # (T, 3)
     head_rotation: FloatArray  # (T, 4) unit x, y, z, w; signs kept continuous (q and -q are one rotation)
     head_forward: FloatArray  # (T, 3) unit vectors
-
-    def __init__(
-        self,
-        times: FloatArray,
-        joints: FloatArray,
-        head_position: FloatArray,
-        head_rotation: FloatArray,
-        head_forward: FloatArray,
-    ) -> None:
-        d = self.__dict__
-        d["times"] = times
-        d["joints"] = joints
-        d["head_position"] = head_position
-        d["head_rotation"] = head_rotation
-        d["head_forward"] = head_forward
 
     @property
     def t_end(self) -> float:

@@ -35,7 +35,7 @@ assert _RUNS == JOINTS21, "hand.JOINTS21 no longer matches the runs above"
 _POINTS_PER_OBJECT = OBJECT_DIM // 3  # centroid + 8 corners
 
 
-@dataclass(frozen=True, eq=False, init=False)
+@dataclass(frozen=True, eq=False)
 class Features:
     """Model input for one window: float32, head-centric, entities zero-padded to MAX_ENTITIES.
 
@@ -50,27 +50,6 @@ class Features:
     object_mask: BoolArray  # (MAX_ENTITIES,)
     slots: Float32Array  # (MAX_ENTITIES, 4) centre + radius, zero padded
     slot_mask: BoolArray  # (MAX_ENTITIES,)
-
-    def __init__(
-        self,
-        t: float,
-        hand: Float32Array,
-        head: Float32Array,
-        objects: Float32Array,
-        object_mask: BoolArray,
-        slots: Float32Array,
-        slot_mask: BoolArray,
-    ) -> None:
-        # The frozen dataclass __init__, written out (made once per frame): plain stores into the
-        # instance dict instead of one object.__setattr__ call per field.
-        d = self.__dict__
-        d["t"] = t
-        d["hand"] = hand
-        d["head"] = head
-        d["objects"] = objects
-        d["object_mask"] = object_mask
-        d["slots"] = slots
-        d["slot_mask"] = slot_mask
 
     @property
     def palm(self) -> Float32Array:
