@@ -4,7 +4,7 @@ VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 
-.PHONY: demo test test-all lint docs bench clean
+.PHONY: demo test test-all lint docs bench weights eval clean
 
 $(STAMP): pyproject.toml
 	@test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
@@ -34,6 +34,22 @@ docs: $(STAMP)
 bench: $(STAMP)
 	$(BIN)/python bench/pipeline.py
 	$(BIN)/python bench/dataset.py
+	$(BIN)/python bench/inference.py
+
+# The paper-sized synthetic dataset (about 20 s) and the shipped weights (two models, 12 min each).
+DATA := data/paper
+$(DATA)/dataset.json: | $(STAMP)
+	$(BIN)/ahead dataset generate --participants 5 --scenes 40 --trials 5 --seed 0 --out $(DATA)
+
+weights: $(STAMP) $(DATA)/dataset.json
+	$(BIN)/ahead train --model decoupled-object --dataset $(DATA) --out weights/ahead-object.pt --set max_minutes=12
+	$(BIN)/ahead train --model decoupled-slot --dataset $(DATA) --out weights/ahead-slot.pt --set max_minutes=12
+	$(BIN)/ahead export weights/ahead-object.pt --out weights/ahead-object.onnx
+	$(BIN)/ahead export weights/ahead-slot.pt --out weights/ahead-slot.onnx
+
+# Table II on our data: 5-fold leave-one-subject-out, thresholds written into the service config.
+eval: $(STAMP) $(DATA)/dataset.json
+	$(BIN)/ahead eval --dataset $(DATA) --jobs 2 --out runs/eval --write-config configs/default.yaml
 
 clean:
 	rm -rf $(VENV) .pytest_cache .mypy_cache .ruff_cache recordings

@@ -131,6 +131,10 @@ def _parser() -> argparse.ArgumentParser:
     collect.add_argument("--tls-key", type=Path)
     collect.add_argument("--set", action="append", default=[], metavar="KEY=VALUE")
 
+    from ahead.model.commands import add_parsers  # train, eval, export (torch is imported when they run)
+
+    add_parsers(sub)
+
     docs = sub.add_parser("protocol-docs", help="write docs/protocol.md and docs/protocol.schema.json")
     docs.add_argument("--out", type=Path, default=Path("docs"))
     docs.add_argument("--check", action="store_true", help="fail if the files are out of date")
@@ -218,6 +222,10 @@ def _run(args: argparse.Namespace) -> int:
         )
     if args.command == "collect":
         return asyncio.run(_collect(args))
+    if args.command in ("train", "eval", "export"):
+        from ahead.model import commands
+
+        return commands.run(args)
     if args.command == "protocol-docs":
         from ahead.protocol.docs import write_docs
 

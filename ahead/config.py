@@ -7,6 +7,7 @@ Every model forbids unknown keys, so a misspelt key is an error that names it. P
 from __future__ import annotations
 
 import ipaddress
+import json
 from pathlib import Path
 from typing import Any
 
@@ -85,6 +86,22 @@ class CalibrationConfig(_Strict):
         return Calibration(np.array(self.translation), np.array(self.rotation))
 
 
+class PhaseThresholds(_Strict):
+    """Distances (palm to the Top-1 candidate, metres) at which prediction becomes reliable (III-D.1)."""
+
+    d_top1: float | None = Field(default=None, gt=0, description="identity-reliable: Top-1 accuracy >= 0.8")
+    d_top3: float | None = Field(default=None, gt=0, description="neighbour-reliable: Top-3 accuracy >= 0.8")
+
+
+class ThresholdsConfig(_Strict):
+    """Written by ``ahead eval --write-config`` from the leave-one-subject-out curves; read by the
+    preview/commit controller. ``None`` means the model never reached 0.8 for that phase."""
+
+    object: PhaseThresholds = Field(default_factory=PhaseThresholds)
+    slot: PhaseThresholds = Field(default_factory=PhaseThresholds)
+    source: str | None = Field(default=None, description="the evaluation that produced them")
+
+
 class AheadConfig(_Strict):
     server: ServerConfig = Field(default_factory=ServerConfig)
     window: WindowConfig = Field(default_factory=WindowConfig)
@@ -93,6 +110,7 @@ class AheadConfig(_Strict):
     robot: dict[str, Any] | None = None
     recording: RecordingConfig = Field(default_factory=RecordingConfig)
     calibration: CalibrationConfig = Field(default_factory=CalibrationConfig)
+    thresholds: ThresholdsConfig = Field(default_factory=ThresholdsConfig)
 
     def intent_config(self) -> PluginConfig:
         return INTENT.config(self.intent, "intent")
@@ -156,3 +174,34 @@ def _describe(exc: ValidationError, source: Path | None, flags: bool) -> str:
         for err in exc.errors(include_url=False)
     ]
     return f"invalid config{where}: " + "; ".join(parts)
+
+
+def write_thresholds(path: Path, limits: dict[str, dict[str, float | None]], *, source: str) -> None:
+    """Replace (or append) the ``thresholds:`` block of a YAML config, keeping the rest as written.
+
+    The new block is validated first, and the whole file is re-read afterwards, so a bad write
+    cannot leave a config that the service refuses.
+    """
+    block = ThresholdsConfig.model_validate({**limits, "source": source})
+    text = Path(path).read_text() if Path(path).exists() else ""
+    lines = text.splitlines()
+    start = next((i for i, line in enumerate(lines) if line.startswith("thresholds:")), None)
+    if start is not None:
+        end = start + 1
+        while end < len(lines) and lines[end][:1] in (" ", "\t"):  # the block's indented lines
+            end += 1
+        del lines[start:end]
+    else:
+        start = len(lines)
+    new = ["thresholds:              # from `ahead eval --write-config`; read by the controller"]
+    for phase in ("object", "slot"):
+        v: PhaseThresholds = getattr(block, phase)
+        new.append(f"  {phase}: {{d_top1: {_yaml_num(v.d_top1)}, d_top3: {_yaml_num(v.d_top3)}}}")
+    new.append(f"  source: {json.dumps(block.source)}")
+    lines[start:start] = new
+    Path(path).write_text("\n".join(lines) + "\n")
+    load_config(Path(path))
+
+
+def _yaml_num(v: float | None) -> str:
+    return "null" if v is None else f"{v:.3f}"

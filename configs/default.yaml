@@ -8,7 +8,10 @@ window:
   max_gap_s: 0.1
 scene: scenes/tabletop.yaml
 intent:
-  type: nearest          # the paper's Nearest baseline
+  type: ahead            # the learned model (weights/README.md); `nearest` is the paper's baseline
+  object_model: weights/ahead-object.onnx
+  slot_model: weights/ahead-slot.onnx
+  threads: 1             # onnxruntime intra-op threads: one is fastest at batch 1
 robot: null              # no robot plugin is built yet: the service predicts intent only
 recording:
   enabled: true

@@ -16,7 +16,8 @@ def test_default_config_loads_and_matches_the_paper() -> None:
     cfg = load_config(ROOT / "configs" / "default.yaml")
     assert (cfg.window.frames, cfg.window.seconds) == (30, 0.5)
     assert cfg.server.host == "127.0.0.1"
-    assert cfg.intent == {"type": "nearest"}
+    assert cfg.intent["type"] == "ahead"  # the shipped weights serve by default
+    assert cfg.intent_config().object_model.name == "ahead-object.onnx"  # type: ignore[attr-defined]
     assert cfg.robot is None
     assert cfg.scene is not None and cfg.scene.exists()
 
@@ -34,7 +35,9 @@ def test_overrides_win_over_the_file() -> None:
 
 
 def test_plugin_blocks_are_validated_by_the_plugin() -> None:
-    with pytest.raises(ConfigError, match=r"intent\.type: unknown intent plugin 'magic'; available: nearest"):
+    with pytest.raises(
+        ConfigError, match=r"intent\.type: unknown intent plugin 'magic'; available: ahead, nearest"
+    ):
         load_config(None, {"intent": {"type": "magic"}})
     with pytest.raises(ConfigError, match=r"intent\.radius: Extra inputs"):
         load_config(None, {"intent": {"type": "nearest", "radius": 1}})

@@ -56,8 +56,11 @@ class WindowSet:
     def select(self, mask: npt.NDArray[np.bool_] | npt.NDArray[np.intp]) -> WindowSet:
         return WindowSet(**{f.name: getattr(self, f.name)[mask] for f in fields(self)})
 
+    def arrays(self) -> dict[str, Any]:
+        return {f.name: getattr(self, f.name) for f in fields(self)}
+
     def save(self, path: Path) -> None:
-        np.savez_compressed(path, **{f.name: getattr(self, f.name) for f in fields(self)})
+        np.savez_compressed(path, **self.arrays())
 
     @classmethod
     def load(cls, path: Path) -> WindowSet:

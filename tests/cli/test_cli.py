@@ -38,7 +38,7 @@ def test_unbuilt_robot_is_a_clear_error(robot: str, capsys: pytest.CaptureFixtur
 
 def test_unknown_intent_lists_the_known(capsys: pytest.CaptureFixture[str]) -> None:
     assert main(["serve", "--intent", "psychic"]) == 2
-    assert "available: nearest" in capsys.readouterr().err
+    assert "available: ahead, nearest" in capsys.readouterr().err
 
 
 def test_bad_set_flag(capsys: pytest.CaptureFixture[str]) -> None:

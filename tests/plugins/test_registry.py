@@ -37,7 +37,7 @@ def test_builtin_nearest_is_found_through_its_entry_point() -> None:
 
 
 def test_unknown_name_lists_the_known_ones() -> None:
-    with pytest.raises(PluginError, match=r"unknown intent plugin 'nope'; available: nearest"):
+    with pytest.raises(PluginError, match=r"unknown intent plugin 'nope'; available: ahead, nearest"):
         INTENT.get("nope")
 
 

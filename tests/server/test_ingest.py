@@ -55,7 +55,7 @@ async def test_handshake_sends_welcome_then_scene(running_service: Any) -> None:
     assert welcome["mode"] == "serve"
     assert welcome["role"] == "controller"
     assert welcome["window"] == {"frames": 30, "seconds": 0.5}
-    assert welcome["intent"] == "nearest"
+    assert welcome["intent"] == "ahead"  # the default config serves the shipped model
     assert welcome["robot"] is None
     assert scene["type"] == "scene"
     assert [o["id"] for o in scene["objects"]][:2] == ["red_box", "blue_box"]
@@ -255,7 +255,7 @@ async def test_left_handed_session_is_served(running_service: Any, trial_message
     distance-based plugin predicts the same as for the unmirrored session."""
     frames = [m for m in trial_messages if isinstance(m, Frame)][:120]
     got = {}
-    async with running_service() as service:
+    async with running_service(intent={"type": "nearest"}) as service:
         for hand in ("right", "left"):
             async with HeadsetClient(service.url, handedness=hand) as client:
                 await client.send_all(frames)

@@ -1,0 +1,1 @@
+"""Offline intent-prediction evaluation (paper IV-A, Table II): pure numpy metrics and their report."""

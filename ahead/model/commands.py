@@ -1,0 +1,156 @@
+"""``ahead train``, ``ahead eval`` and ``ahead export``: the offline side of the intent model.
+
+Settings come from ``configs/train.yaml`` (a :class:`TrainConfig` plus the dataset), then ``--model``,
+``--exclude`` and ``--set KEY=VALUE`` overrides, validated as one model so a typo names its key.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+from pathlib import Path
+from typing import Any
+
+import yaml
+from pydantic import ValidationError
+
+from ahead.errors import ConfigError
+
+ROOT = Path(__file__).resolve().parent.parent.parent
+TRAIN_CONFIG = ROOT / "configs" / "train.yaml"
+MODELS: dict[str, dict[str, Any]] = {
+    "decoupled-object": {"kind": "decoupled", "target": "object"},
+    "decoupled-slot": {"kind": "decoupled", "target": "slot"},
+    "unified": {"kind": "unified", "target": None},
+}
+
+
+def add_parsers(sub: Any) -> None:
+    """Register the three commands on the ``ahead`` sub-parser."""
+    train = sub.add_parser("train", help="train an intent model on a dataset's windows")
+    train.add_argument("--model", choices=sorted(MODELS), default="decoupled-object")
+    train.add_argument("--out", type=Path, required=True, help="checkpoint to write (.pt)")
+    _common(train)
+    train.add_argument("--exclude", default="", help="participants to leave out, e.g. p1,p2")
+
+    ev = sub.add_parser("eval", help="leave-one-subject-out evaluation: Table II, plots, thresholds")
+    ev.add_argument(
+        "--out", type=Path, default=Path("runs/eval"), help="folder for the report and fold models"
+    )
+    ev.add_argument("--methods", default="nearest,unified,decoupled", help="comma-separated subset")
+    ev.add_argument("--jobs", type=int, default=1, help="train fold models in this many processes")
+    ev.add_argument(
+        "--write-config",
+        type=Path,
+        metavar="YAML",
+        help="write the controller thresholds (d_top1, d_top3) into this service config",
+    )
+    _common(ev)
+
+    export = sub.add_parser("export", help="write a checkpoint as a single-file ONNX model")
+    export.add_argument("checkpoint", type=Path)
+    export.add_argument("--out", type=Path, required=True, help=".onnx file")
+    export.add_argument("--target", choices=["object", "slot"], help="branch (needed for a unified model)")
+
+
+def _common(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--dataset", type=Path, help="dataset folder (default: the one in the train config)")
+    p.add_argument(
+        "--config", type=Path, help=f"training settings (default: {TRAIN_CONFIG.relative_to(ROOT)})"
+    )
+    p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", help="e.g. --set epochs=4")
+    p.add_argument("--no-progress", action="store_true", help="no progress bars (logs only)")
+
+
+def _load(args: argparse.Namespace, model: dict[str, Any] | None = None) -> tuple[Any, Path]:
+    from ahead.config import _set  # the same dotted-key rules as the service config
+    from ahead.model.train import TrainConfig
+
+    source = args.config or TRAIN_CONFIG
+    try:
+        data = yaml.safe_load(Path(source).read_text()) or {}
+    except FileNotFoundError:
+        raise ConfigError(f"training config {source} does not exist") from None
+    if not isinstance(data, dict):
+        raise ConfigError(f"training config {source} must hold a mapping")
+    dataset = Path(args.dataset or data.pop("dataset", "data/paper"))
+    data.pop("dataset", None)
+    for item in args.set:
+        key, sep, value = item.partition("=")
+        if not sep:
+            raise ConfigError(f"--set {item!r}: write KEY=VALUE, e.g. --set epochs=4")
+        _set(data, key, yaml.safe_load(value))
+    if model is not None:
+        data.setdefault("model", {}).update(model)
+    if getattr(args, "exclude", ""):
+        data["exclude"] = [p.strip() for p in args.exclude.split(",") if p.strip()]
+    try:
+        return TrainConfig.model_validate(data), dataset
+    except ValidationError as exc:
+        problems = "; ".join(f"{'.'.join(map(str, e['loc']))}: {e['msg']}" for e in exc.errors())
+        raise ConfigError(f"training config {source}: {problems}") from None
+
+
+def _windows(dataset: Path, config: Any, progress: bool) -> Any:
+    from ahead.data.cache import cached_windows
+
+    return cached_windows(
+        dataset, frames=config.model.frames, seconds=0.5, stride=1, max_gap_s=0.1, progress=progress
+    )
+
+
+def run(args: argparse.Namespace) -> int:
+    if args.command == "train":
+        from ahead.model.train import train
+
+        config, dataset = _load(args, MODELS[args.model])
+        windows = _windows(dataset, config, not args.no_progress)
+        result = train(config, windows, out=args.out, progress=not args.no_progress)
+        print(
+            f"wrote {args.out}: best epoch {result.best_epoch}, validation top-1 {result.best_val_top1:.3f}, "
+            f"{result.seconds / 60:.1f} min ({result.stopped})"
+        )
+        return 0
+    if args.command == "eval":
+        from ahead.eval.loso import METHODS, run_loso
+
+        methods = [m.strip() for m in args.methods.split(",") if m.strip()]
+        bad = [m for m in methods if m not in METHODS]
+        if bad:
+            raise ConfigError(f"--methods: unknown {bad}; choose from {', '.join(METHODS)}")
+        config, dataset = _load(args)
+        windows = _windows(dataset, config, not args.no_progress)
+        evaluation = run_loso(
+            windows,
+            args.out,
+            methods=methods,
+            train_config=config,
+            progress=not args.no_progress,
+            jobs=args.jobs,
+        )
+        print(evaluation.report.read_text().split("## Per held-out")[0])
+        print(f"report: {evaluation.report}")
+        if args.write_config is not None:
+            from ahead.config import write_thresholds
+
+            write_thresholds(
+                args.write_config, evaluation.thresholds, source=str(args.out / "thresholds.json")
+            )
+            print(f"thresholds written to {args.write_config}: {json.dumps(evaluation.thresholds)}")
+        return 0
+    if args.command == "export":
+        from ahead.model.checkpoint import load_checkpoint
+        from ahead.model.export import export_onnx
+
+        net, meta = load_checkpoint(args.checkpoint)
+        target = args.target or net.args.target
+        if target is None:
+            raise ConfigError(f"{args.checkpoint} is a unified model: pass --target object or --target slot")
+        extra = {
+            "ahead.checkpoint": args.checkpoint.name,
+            "ahead.participants": ",".join(meta.get("participants", [])),
+        }
+        path = export_onnx(net, target, args.out, metadata=extra)
+        print(f"wrote {path} ({path.stat().st_size / 1e6:.1f} MB, {target} model)")
+        return 0
+    raise AssertionError(args.command)
