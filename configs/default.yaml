@@ -20,3 +20,7 @@ recording:
 calibration:             # headset world -> robot base, see docs/protocol.md "Frames"
   translation: [0.0, 0.0, 0.0]
   rotation: [0.0, 0.0, 0.0, 1.0]
+thresholds:              # from `ahead eval --write-config`; read by the controller
+  object: {d_top1: null, d_top3: 0.125}
+  slot: {d_top1: 0.225, d_top3: 0.275}
+  source: "bench/results/eval/thresholds.json (ahead eval, 5-fold LOSO)"
