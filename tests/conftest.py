@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from collections.abc import AsyncIterator, Callable
+from collections.abc import AsyncIterator, Callable, Iterator
 from contextlib import AbstractAsyncContextManager, asynccontextmanager
 from pathlib import Path
 from typing import Any
@@ -53,3 +53,15 @@ def running_service(
 def trial_messages(scene: Scene) -> list[Frame | Event]:
     """One scripted pick-and-place of the first object into the first slot, 60 Hz."""
     return list(scripted_trials(scene, [(scene.object_ids[0], scene.slot_ids[0])]))
+
+
+@pytest.fixture(scope="module")
+def one_torch_thread() -> Iterator[None]:
+    """Torch on one thread for a module of tiny models: two threads on a busy 2-core machine can make a
+    forward pass a hundred times slower."""
+    import torch
+
+    threads = torch.get_num_threads()
+    torch.set_num_threads(1)
+    yield
+    torch.set_num_threads(threads)

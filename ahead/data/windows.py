@@ -56,6 +56,14 @@ class WindowSet:
     def select(self, mask: npt.NDArray[np.bool_] | npt.NDArray[np.intp]) -> WindowSet:
         return WindowSet(**{f.name: getattr(self, f.name)[mask] for f in fields(self)})
 
+    def candidates(
+        self, target: str
+    ) -> tuple[npt.NDArray[np.float32], npt.NDArray[np.bool_], npt.NDArray[np.int64]]:
+        """``(descriptors, mask, target index)`` of the ``"object"`` or ``"slot"`` candidates."""
+        if target == "object":
+            return self.objects, self.object_mask, self.object_target
+        return self.slots, self.slot_mask, self.slot_target
+
     def arrays(self) -> dict[str, Any]:
         return {f.name: getattr(self, f.name) for f in fields(self)}
 

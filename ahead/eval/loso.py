@@ -42,9 +42,7 @@ class EvalResult:
 
 def nearest_probs(windows: WindowSet, target: Target, rows: npt.NDArray[np.bool_]) -> npt.NDArray[np.float32]:
     """The Nearest heuristic as one-hot probabilities: the candidate whose centroid is nearest the palm."""
-    entities, mask = (
-        (windows.objects, windows.object_mask) if target == "object" else (windows.slots, windows.slot_mask)
-    )
+    entities, mask, _ = windows.candidates(target)
     palm = windows.hand[rows, -1, PALM21]
     d = np.linalg.norm(entities[rows, :, :3] - palm[:, None, :], axis=-1)
     d[~mask[rows]] = np.inf
@@ -60,11 +58,10 @@ def score(
     probs: npt.NDArray[np.float32],
     rank: npt.NDArray[np.int64],
 ) -> PhaseMetrics:
+    entities, mask, tgt = windows.candidates(target)
     if target == "object":
-        entities, mask, tgt = windows.objects, windows.object_mask, windows.object_target
         distance, tte = windows.dist_object, windows.time_to_grasp
     else:
-        entities, mask, tgt = windows.slots, windows.slot_mask, windows.slot_target
         distance, tte = windows.dist_slot, windows.time_to_release
     return phase_metrics(
         probs,
@@ -255,11 +252,7 @@ def _per_fold(
             for t in TARGETS:
                 r = rows[t]
                 keep = (windows.participant[r] == p) & (rank[r] % PROTOCOL_STRIDE == 0)
-                ent, mask, tgt = (
-                    (windows.objects, windows.object_mask, windows.object_target)
-                    if t == "object"
-                    else (windows.slots, windows.slot_mask, windows.slot_target)
-                )
+                ent, mask, tgt = windows.candidates(t)
                 top1, top3 = correctness(
                     by_target[t][keep], mask[r][keep], tgt[r][keep], ent[r][keep][:, :, :3]
                 )
