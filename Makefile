@@ -4,7 +4,7 @@ VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 
-.PHONY: demo test test-all lint docs bench weights eval clean
+.PHONY: demo test test-all lint docs bench weights eval study clean
 
 $(STAMP): pyproject.toml
 	@test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
@@ -35,6 +35,8 @@ bench: $(STAMP)
 	$(BIN)/python bench/pipeline.py
 	$(BIN)/python bench/dataset.py
 	$(BIN)/python bench/inference.py
+	$(BIN)/python bench/sim.py
+	$(BIN)/python bench/controller.py
 
 # The paper-sized synthetic dataset (about 20 s) and the shipped weights (two models, 12 min each).
 DATA := data/paper
@@ -50,6 +52,10 @@ weights: $(STAMP) $(DATA)/dataset.json
 # Table II on our data: 5-fold leave-one-subject-out, thresholds written into the service config.
 eval: $(STAMP) $(DATA)/dataset.json
 	$(BIN)/ahead eval --dataset $(DATA) --jobs 2 --out runs/eval --write-config configs/default.yaml
+
+# The simulated user study (IV-B): 15 participants x 4 interfaces, report in bench/results/study.
+study: $(STAMP)
+	$(BIN)/ahead study --participants 15 --trials 6 --jobs 2 --out bench/results/study
 
 clean:
 	rm -rf $(VENV) .pytest_cache .mypy_cache .ruff_cache recordings

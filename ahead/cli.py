@@ -67,12 +67,21 @@ def _parser() -> argparse.ArgumentParser:
     inspect = sub.add_parser("inspect", help="summarise a recording")
     inspect.add_argument("file", type=Path)
 
-    demo = sub.add_parser("demo", help="service + simulated Quest over WebSocket, then a replay check")
+    demo = sub.add_parser(
+        "demo",
+        help="service + MuJoCo robot + simulated operator over WebSocket: a timeline, then a replay check",
+    )
     _add_config_flags(demo)
-    demo.add_argument("--trials", type=int, default=3)
-    demo.add_argument("--speed", type=float, default=1.0, help="1 = real time, 0 = unpaced")
+    demo.add_argument("--trials", type=int, default=3, help="objects to move (the study layout has 6)")
+    demo.add_argument(
+        "--speed", type=float, default=1.0, help="1 = real time; 0 = as fast as possible (simulated clock)"
+    )
     demo.add_argument("--out", type=Path, help="keep the demo recording in this folder")
-    demo.add_argument("--participant", default="p1", help="the simulated operator: p1..p5 or random:SEED")
+    demo.add_argument(
+        "--participant",
+        default="random:7",
+        help="the simulated operator: p1..p5 (the training participants) or random:SEED (an unseen one)",
+    )
 
     dataset = sub.add_parser("dataset", help="synthetic datasets: generate, plot, info")
     dsub = dataset.add_subparsers(dest="dataset_command", required=True, metavar="ACTION")
@@ -130,6 +139,18 @@ def _parser() -> argparse.ArgumentParser:
     collect.add_argument("--tls-cert", type=Path)
     collect.add_argument("--tls-key", type=Path)
     collect.add_argument("--set", action="append", default=[], metavar="KEY=VALUE")
+
+    study = sub.add_parser(
+        "study", help="the simulated user study: 4 interfaces x participants, Friedman/Wilcoxon, box plots"
+    )
+    _add_config_flags(study)
+    study.add_argument("--participants", type=int, default=15, help="simulated participants (paper: 15)")
+    study.add_argument("--trials", type=int, default=6, help="objects per condition (the layout has 6)")
+    study.add_argument("--jobs", type=int, default=2, help="participants simulated in parallel")
+    study.add_argument(
+        "--seed", type=int, default=1000, help="participants are random:SEED, random:SEED+1..."
+    )
+    study.add_argument("--out", type=Path, default=Path("bench/results/study"))
 
     from ahead.model.commands import add_parsers  # train, eval, export (torch is imported when they run)
 
@@ -205,6 +226,21 @@ def _run(args: argparse.Namespace) -> int:
         )
     if args.command == "dataset":
         return _dataset(args)
+    if args.command == "study":
+        from ahead.study.command import run_study
+
+        config = load_config(args.config, _overrides(args))
+        run_study(
+            config,
+            participants=args.participants,
+            trials=args.trials,
+            jobs=args.jobs,
+            out=args.out,
+            seed=args.seed,
+        )
+        print(f"report: {args.out / 'report.md'}")
+        print((args.out / "report.md").read_text().split("## Targets")[0].split("## Reaction time")[1])
+        return 0
     if args.command == "operator":
         from ahead.synth.quest import run_operator
 

@@ -36,6 +36,8 @@ class Received:
     scene: dict[str, Any] | None = None
     intents: list[dict[str, Any]] = field(default_factory=list)
     cues: list[dict[str, Any]] = field(default_factory=list)
+    controller: list[dict[str, Any]] = field(default_factory=list)  # controller transitions
+    robot: list[dict[str, Any]] = field(default_factory=list)  # robot states
     errors: list[dict[str, Any]] = field(default_factory=list)
     other: list[dict[str, Any]] = field(default_factory=list)
 
@@ -171,6 +173,10 @@ class HeadsetClient:
             self.received.intents.append(msg)
         elif kind == "cue":
             self.received.cues.append(msg)
+        elif kind == "controller":
+            self.received.controller.append(msg)
+        elif kind == "robot":
+            self.received.robot.append(msg)
         elif kind == "error":
             self.received.errors.append(msg)
         else:

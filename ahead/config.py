@@ -15,6 +15,7 @@ import numpy as np
 import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
 
+from ahead.control.policy import PolicyConfig
 from ahead.core.frames import Calibration
 from ahead.errors import ConfigError
 from ahead.plugins import INTENT, ROBOT, PluginConfig
@@ -103,6 +104,8 @@ class ThresholdsConfig(_Strict):
 
 
 class AheadConfig(_Strict):
+    """The whole service configuration (configs/default.yaml documents every block)."""
+
     server: ServerConfig = Field(default_factory=ServerConfig)
     window: WindowConfig = Field(default_factory=WindowConfig)
     scene: Path | None = Field(default=None, description="scene file (.yaml, .json, or a .mcap recording)")
@@ -111,6 +114,7 @@ class AheadConfig(_Strict):
     recording: RecordingConfig = Field(default_factory=RecordingConfig)
     calibration: CalibrationConfig = Field(default_factory=CalibrationConfig)
     thresholds: ThresholdsConfig = Field(default_factory=ThresholdsConfig)
+    controller: PolicyConfig = Field(default_factory=PolicyConfig)
 
     def intent_config(self) -> PluginConfig:
         return INTENT.config(self.intent, "intent")

@@ -1,17 +1,19 @@
-"""`ahead demo`: the service, a simulated Quest over a real WebSocket on 127.0.0.1, and a replay.
+"""`ahead demo`: the service with the MuJoCo robot, a simulated operator over a real WebSocket on
+127.0.0.1, a per-trial timeline, and a replay check of the recording.
 
-1. Start the service (the configured intent plugin; no robot plugin exists yet).
-2. A simulated Quest (a synthetic operator, `ahead.synth`) connects like a headset and performs
-   pick-and-place trials in real time (or ``--speed`` faster); every intent that comes back is kept,
-   and the session is recorded.
-3. The recording is replayed into a fresh service, and the replayed intents are compared with the
-   recorded ones.
+1. Start the service: the configured intent plugin (the shipped AHEAD weights by default) and the
+   ``sim`` robot, in real time.
+2. A simulated operator connects like a headset and moves the study layout's objects into their slots,
+   watching the twin as a person would (``ahead.study.run.TwinOperator``).
+3. Print, per trial, when the reach began and when the robot previewed, committed, grasped and placed,
+   with the reaction times (IV-B), then whether the objects really ended in their slots.
+4. Replay the recording into a fresh service without a robot and check that the intents come back
+   identical.
 """
 
 from __future__ import annotations
 
 import tempfile
-from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -20,58 +22,55 @@ import numpy as np
 from ahead.config import AheadConfig
 from ahead.replay import replay
 from ahead.server import Service
-from ahead.synth.operator import TrialMotion
+from ahead.study.run import MOTION, TrialRecord, TwinOperator, finish
 from ahead.synth.participants import participant
-from ahead.synth.quest import SimulatedQuest
+from ahead.synth.scenes import study_layout
 
 
-@dataclass
-class TrialTimeline:
-    object_id: str
-    slot_id: str
-    onset: float  # headset time the palm left a 0.1 m sphere around its start (paper IV-B)
-    grasp: float
-    release: float
-    object_locked: float | None  # from when top-1 stayed on the object until the grasp
-    slot_locked: float | None  # the same for the slot until the release
-
-    def row(self) -> str:
-        def lead(locked: float | None, event: float) -> str:
-            if locked is None:
-                return "      never        "
-            return f"{locked - self.onset:5.2f}s ({event - locked:4.2f}s early)"
-
-        return (
-            f"{self.object_id:>8} -> {self.slot_id:<7} object locked {lead(self.object_locked, self.grasp)}"
-            f"  grasp {self.grasp - self.onset:5.2f}s  slot locked {lead(self.slot_locked, self.release)}"
-            f"  release {self.release - self.onset:5.2f}s"
-        )
+def _at(t: float | dict[str, Any] | None, origin: float) -> str:
+    """A time (or a transition's) from ``origin``."""
+    if isinstance(t, dict):
+        t = float(t["t"])
+    return "   -  " if t is None else f"{t - origin:5.2f}s"
 
 
-def timeline(motion: TrialMotion, intents: dict[float, dict[str, Any]]) -> TrialTimeline:
-    return TrialTimeline(
-        motion.object_id,
-        motion.slot_id,
-        motion.t_onset,
-        motion.t_grasp,
-        motion.t_release,
-        _locked(motion.times, intents, motion.object_id, motion.t_start, motion.t_grasp),
-        _locked(motion.times, intents, motion.slot_id, motion.t_grasp, motion.t_release),
+def _first(
+    transitions: list[dict[str, Any]], phase: str, state: str, t0: float, t1: float
+) -> dict[str, Any] | None:
+    return next(
+        (c for c in transitions if c["phase"] == phase and c["state"] == state and t0 <= c["t"] <= t1), None
     )
 
 
-def _locked(
-    times: np.ndarray, intents: dict[float, dict[str, Any]], target: str, t0: float, t1: float
-) -> float | None:
-    """The start of the last unbroken run of correct top-1 predictions that reaches ``t1``."""
-    locked: float | None = None
-    for t in times[(times >= t0) & (times <= t1)]:
-        intent = intents.get(round(float(t), 6))
-        if intent is not None and intent["top1"] == target:
-            locked = float(t) if locked is None else locked
-        else:
-            locked = None
-    return locked
+def timeline(r: TrialRecord, transitions: list[dict[str, Any]]) -> str:
+    """One trial, times from its start cue: onset, preview, commit, grasp, place, and the reactions."""
+    end = r.placed_at if r.placed_at is not None else np.inf
+    grasp = _first(transitions, "object", "grasp", r.t_start, end)
+    t_grasp = grasp["t"] if grasp else end
+    preview = _first(transitions, "object", "preview", r.t_start, t_grasp)
+    commit = _first(transitions, "object", "commit", r.t_start, t_grasp)
+    s_preview = _first(transitions, "slot", "preview", t_grasp, end)
+    s_commit = _first(transitions, "slot", "commit", t_grasp, end)
+    place = _first(transitions, "slot", "place", t_grasp, end)
+
+    def commit_str(c: dict[str, Any] | None, correct: str) -> str:
+        if c is None:
+            return "   -  "
+        mark = "" if c["target_id"] == correct else f" (wrong: {c['target_id']})"
+        return _at(c["t"], r.t_start) + mark
+
+    def react(v: float | None) -> str:
+        return " never" if v is None else f"{v:5.2f}s"
+
+    o = r.t_start
+    return (
+        f"{r.object_id} -> {r.slot_id}  onset {_at(r.onset_obj, o)}  preview {_at(preview, o)}"
+        f"  commit {commit_str(commit, r.object_id)}  grasp {_at(grasp, o)}"
+        f"  | slot preview {_at(s_preview, o)}  commit {commit_str(s_commit, r.slot_id)}"
+        f"  release {_at(place, o)}  placed {_at(r.placed_at, o)}"
+        f"  | React obj {react(r.react_obj)} slot {react(r.react_slot)}"
+        f"  {'in slot' if r.success else 'MISSED'}"
+    )
 
 
 async def run_demo(
@@ -80,43 +79,68 @@ async def run_demo(
     trials: int = 3,
     speed: float = 1.0,
     out: Path | None = None,
-    who: str = "p1",
+    who: str = "random:7",
 ) -> int:
     record_dir = out or Path(tempfile.mkdtemp(prefix="ahead-demo-"))
+    robot = dict(config.robot or {"type": "sim"})
+    if robot["type"] != "sim":
+        raise ValueError("the demo drives the simulator: use --robot sim (or leave robot unset)")
+    clock = "wall" if speed == 1.0 else "headset"  # faster than real time: the physics follows the frames
+    robot.update({"clock": clock})
     config = config.model_copy(
         update={
+            "robot": robot,
             "server": config.server.model_copy(update={"port": 0}),
             "recording": config.recording.model_copy(update={"enabled": True, "dir": record_dir}),
         }
     )
+    intent = str(config.intent["type"])
+    scene = study_layout()
     print(
-        f"AHEAD demo: intent plugin '{config.intent['type']}', robot: none (no robot plugin is built yet, "
-        "so this demo predicts intent only)"
-    )
-    async with Service(config) as service:
-        print(
-            f"service on {service.url}, scene {config.scene or '(empty)'}: "
-            f"{len(service.scene.objects)} objects, {len(service.scene.slots)} slots; "
-            f"simulated Quest '{who}', {trials} trials, speed x{speed:g}"
+        f"AHEAD demo: intent plugin '{intent}'"
+        + (
+            f" ({config.intent.get('object_model')}, {config.intent.get('slot_model')})"
+            if intent == "ahead"
+            else ""
         )
-        quest = SimulatedQuest(service.url, participant(who), speed=speed, seed=0)
-        report = await quest.run(trials)
-        lat = np.array(service.latencies_ns) / 1e3
-    intents = {round(float(i["t"]), 6): i for i in quest.client.received.intents}
-    print(
-        f"\n{report.intents} intents for {quest.frames_sent} frames, {len(report.errors)} errors; "
-        f"frame-to-intent latency in the service p50 {np.percentile(lat, 50):.0f} us, "
-        f"p99 {np.percentile(lat, 99):.0f} us"
+        + f"; robot: MuJoCo UR10e simulator ({clock} clock)"
     )
-    print("\nper-trial timeline (from reach onset; 'locked' = top-1 correct from then until the event):")
-    for motion in report.trials:
-        print("  " + timeline(motion, intents).row())
+    async with Service(config, scene=scene) as service:
+        pairs = [(scene.object_ids[i], scene.slot_ids[i]) for i in range(min(trials, len(scene.objects)))]
+        print(
+            f"service on {service.url}; study layout: {len(scene.objects)} objects, "
+            f"{len(scene.slots)} slots; "
+            f"simulated operator '{who}', {len(pairs)} trials, speed x{speed:g}"
+        )
+        motion = MOTION.get(intent, "natural")
+        op = TwinOperator(service.url, participant(who), motion, seed=0, speed=0.0 if speed != 1.0 else 1.0)
+        records = await op.run(scene, pairs, intent)
+        finish(records, service, op.client.received)
+        lat = np.array(service.latencies_ns) / 1e3
+        received = op.client.received
+    print(
+        f"\n{len(received.intents)} intents for {op.frames} frames, {len(received.controller)} controller "
+        f"transitions, {len(received.robot)} robot states, {len(received.errors)} errors; "
+        f"frame-to-intent latency p50 {np.percentile(lat, 50):.0f} us, p99 {np.percentile(lat, 99):.0f} us"
+    )
+    print("\nper-trial timeline (seconds from the trial's start cue; React as in the paper's IV-B):")
+    for r in records:
+        print("  " + timeline(r, received.controller))
+    placed = sum(r.success for r in records)
+    print(f"\n{placed}/{len(records)} objects ended inside their slots (MuJoCo physics)")
     recordings = sorted(record_dir.glob("*.mcap"))
-    print(f"\nrecorded to {recordings[-1]}")
-    quiet = config.model_copy(update={"recording": config.recording.model_copy(update={"enabled": False})})
-    async with Service(quiet) as fresh:
+    print(f"recorded to {recordings[-1]}")
+    quiet = config.model_copy(
+        update={"robot": None, "recording": config.recording.model_copy(update={"enabled": False})}
+    )
+    async with Service(quiet, scene=scene) as fresh:
         result = await replay(recordings[-1], fresh.url, speed=0)
     comparison = result.compare()
-    print(f"replayed into a fresh service in {result.wall_s:.2f} s: {comparison.describe()}")
-    ok = comparison.identical and report.intents == quest.frames_sent and not report.errors
+    print(f"replayed into a fresh service (no robot) in {result.wall_s:.2f} s: {comparison.describe()}")
+    ok = (
+        comparison.identical
+        and len(received.intents) == op.frames
+        and not received.errors
+        and placed == len(records)
+    )
     return 0 if ok else 1

@@ -9,6 +9,7 @@
     ├── ProtocolError(ValueError)      a headset message is malformed (carries code and field)
     ├── SessionError                   a message is valid but not allowed now (hello, role, auth)
     ├── RecordingError(OSError)        a recording cannot be written or read
+    ├── ControllerError                the controller was asked for an illegal transition (a bug)
     └── RobotError                     a robot driver refuses or fails (safety, connection)
 """
 
@@ -51,6 +52,10 @@ class SessionError(ProtocolError):
 
 class RecordingError(AheadError, OSError):
     """A recording cannot be written or read."""
+
+
+class ControllerError(AheadError):
+    """The preview/commit controller refused a transition that its state table does not allow."""
 
 
 class RobotError(AheadError):

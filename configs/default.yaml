@@ -12,14 +12,20 @@ intent:
   object_model: weights/ahead-object.onnx
   slot_model: weights/ahead-slot.onnx
   threads: 1             # onnxruntime intra-op threads: one is fastest at batch 1
-robot: null              # no robot plugin is built yet: the service predicts intent only
+robot: null              # none: predict intent only; `--robot sim` (MuJoCo UR10e) adds the controller
+controller:              # the preview/commit policy (III-D); distances come from `thresholds`
+  latch: 0.65            # a hypothesis is latched above this probability...
+  switch_s: 0.1          # ...and replaced only after a challenger stays above it this long
+  r_nbr: 0.3             # preview neighbourhood: Top-3 nearest within this radius, metres
 recording:
   enabled: true
   dir: recordings
   flush_interval_s: 0.5
 calibration:             # headset world -> robot base, see docs/protocol.md "Frames"
-  translation: [0.0, 0.0, 0.0]
-  rotation: [0.0, 0.0, 0.0, 1.0]
+  # The robot stands on the table 0.6 m beyond the headset origin and faces the operator: every
+  # object and slot of the example and study layouts is then within the UR10e's tool-down reach.
+  translation: [0.6, 0.0, 0.0]
+  rotation: [0.0, 0.0, 1.0, 0.0]
 thresholds:              # from `ahead eval --write-config`; read by the controller
   object: {d_top1: null, d_top3: 0.125}
   slot: {d_top1: 0.225, d_top3: 0.275}

@@ -36,13 +36,18 @@ def test_overrides_win_over_the_file() -> None:
 
 def test_plugin_blocks_are_validated_by_the_plugin() -> None:
     with pytest.raises(
-        ConfigError, match=r"intent\.type: unknown intent plugin 'magic'; available: ahead, nearest"
+        ConfigError,
+        match=r"intent\.type: unknown intent plugin 'magic'; available: ahead, dwell, nearest, ui",
     ):
         load_config(None, {"intent": {"type": "magic"}})
     with pytest.raises(ConfigError, match=r"intent\.radius: Extra inputs"):
         load_config(None, {"intent": {"type": "nearest", "radius": 1}})
-    with pytest.raises(ConfigError, match=r"robot plugin 'sim' is not available yet"):
-        load_config(None, {"robot": {"type": "sim"}})
+    with pytest.raises(ConfigError, match=r"robot plugin 'ur10e' is not available yet"):
+        load_config(None, {"robot": {"type": "ur10e"}})
+    with pytest.raises(ConfigError, match=r"robot\.clock: Input should be 'wall' or 'headset'"):
+        load_config(None, {"robot": {"type": "sim", "clock": "sundial"}})
+    with pytest.raises(ConfigError, match=r"robot\.motion\.h_clear: Input should be greater than 0"):
+        load_config(None, {"robot": {"type": "sim", "motion": {"h_clear": -1}}})
 
 
 def test_relative_scene_is_resolved_next_to_the_config(tmp_path: Path) -> None:

@@ -8,9 +8,12 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from ahead.core.geometry import FloatArray
 from ahead.core.resampler import Hold, Sample, Window
 from ahead.core.scene import Scene
 from ahead.core.transform import Features
+from ahead.motion.goals import Goal
+from ahead.plugins.base import Interaction
 from ahead.protocol.messages import Event, Frame, Intent, Select
 
 
@@ -64,10 +67,29 @@ class WindowHeld:
 @dataclass(frozen=True, slots=True)
 class FeaturesReady:
     features: Features
+    palm: FloatArray  # (3,) the newest palm, headset world frame (the controller gates on it)
     received_ns: int
 
 
 @dataclass(frozen=True, slots=True)
 class IntentOut:
     message: Intent
+    palm: FloatArray | None  # (3,) world palm of the frame; None when the window was not ready
+    received_ns: int
+
+
+@dataclass(frozen=True, slots=True)
+class InteractionIn:
+    """A grasp or release as the interface defines it (``IntentPlugin.observe``)."""
+
+    interaction: Interaction
+    received_ns: int
+
+
+@dataclass(frozen=True, slots=True)
+class GoalOut:
+    """A new goal for the arm from the controller, in the robot base frame."""
+
+    goal: Goal
+    t: float  # headset time of the frame or event behind it
     received_ns: int

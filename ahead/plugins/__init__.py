@@ -7,7 +7,17 @@ registered in ``pyproject.toml`` exactly as a third-party package would register
     nearest = "ahead_plugins.intent.nearest:NearestIntent"
 """
 
-from ahead.plugins.base import IntentPlugin, Phase, PluginConfig, RobotPlugin
+from ahead.plugins.base import IntentPlugin, Interaction, Phase, PluginConfig, RobotPlugin, Steering
 from ahead.plugins.registry import INTENT, ROBOT, Registry
 
-__all__ = ["INTENT", "ROBOT", "IntentPlugin", "Phase", "PluginConfig", "Registry", "RobotPlugin"]
+__all__ = [
+    "INTENT",
+    "ROBOT",
+    "IntentPlugin",
+    "Interaction",
+    "Phase",
+    "PluginConfig",
+    "Registry",
+    "RobotPlugin",
+    "Steering",
+]

@@ -129,8 +129,5 @@ ROBOT: Registry[RobotPlugin] = Registry(
     "robot",
     "ahead.robot",
     RobotPlugin,
-    planned={
-        "sim": "the MuJoCo UR10e simulator lands with the controller and simulator work",
-        "ur10e": "the UR10e RTDE driver lands with the real-robot work",
-    },
+    planned={"ur10e": "the UR10e RTDE driver lands with the real-robot work"},
 )

@@ -125,15 +125,19 @@ def _examples() -> list[BaseModel]:
             t=1235.1,
             phase="object",
             state="preview",
+            previous="idle",
             target_id=None,
             target=(-0.25, 0.3, -0.05),
-            reason="palm within d_top3 of red_box",
+            candidates=["red_box", "blue_box"],
+            reason="palm 0.12 m from red_box (d_top3 0.125 m)",
         ),
         RobotMsg(
-            t=17.25,
+            t=1235.25,
             joints=(0.0, -1.57, 1.57, -1.57, -1.57, 0.0),
             tcp=Pose(position=(-0.25, 0.3, -0.05), rotation=(1, 0, 0, 0)),
             gripper=Gripper(width_m=0.085, holding=False),
+            state="hover",
+            holding_id=None,
         ),
         Error(
             code="invalid_field",
@@ -283,6 +287,10 @@ the id is the scene's object id. `slot_entry` fires when the held object enters 
 After `grasp`, intents switch from objects to slots; after `release`, back to objects.
 
 {_section(Select, ex)}
+`select` drives the UI interface (`intent: {{type: ui}}`, the paper's UI baseline): `select` picks the
+target the robot goes to, `execute` on the selected object grasps it (as a `grasp` event would) and
+`execute` on the selected slot places it (as a `release` would). Other interfaces ignore selections.
+
 ## Server to client
 
 {_section(Welcome, ex)}

@@ -16,9 +16,11 @@ from typing import Annotated, Literal
 
 from pydantic import AfterValidator, BaseModel, ConfigDict, Field
 
-PROTOCOL_VERSION = "1.1"  # 1.1 added data collection: the cue message and the trial_* event kinds
+# 1.1 added data collection: the cue message and the trial_* event kinds.
+# 1.2 added robot control: intent.selected, controller.candidates, robot.state and robot.holding_id.
+PROTOCOL_VERSION = "1.2"
 PROTOCOL_MAJOR = 1
-PROTOCOL_MINOR = 1
+PROTOCOL_MINOR = 2
 
 # Bounds that no real headset produces: a value outside them is a bug on the client, not motion.
 MAX_ABS_POSITION_M = 10.0
@@ -229,18 +231,34 @@ class Intent(_Message):
     candidates: list[str] = Field(description="candidate ids, in scene order")
     probs: list[float] = Field(description="probability of each candidate, summing to 1")
     top1: str | None = Field(description="the most probable candidate")
+    selected: str | None = Field(
+        default=None,
+        description="the candidate the interface has selected explicitly (the ui and dwell plugins, and "
+        "slot entry for nearest): the robot commits to it; null for predictive plugins (since 1.2)",
+    )
     plugin: str
 
 
 class ControllerMsg(_Message):
-    """A preview/commit state machine transition (emitted only when a robot plugin is configured)."""
+    """A transition of the preview/commit controller (emitted only when a robot plugin is configured).
+
+    Per phase the states are ``idle`` (no robot motion asked), ``preview`` (hover above the centroid of
+    the candidates in ``candidates``), ``commit`` (hover above ``target_id``), then ``grasp`` (object
+    phase) or ``place`` (slot phase) once the operator grasps or releases. ``hold`` stops the robot
+    where it is (tracking lost, operator gone). Show the target: the paper colours a selected object
+    or slot green.
+    """
 
     type: Literal["controller"] = "controller"
-    t: float
+    t: float = Field(description="headset time of the frame or event that caused the transition")
     phase: Literal["object", "slot"]
-    state: str
-    target_id: str | None
+    state: Literal["idle", "preview", "commit", "grasp", "place", "hold"]
+    previous: str = Field(default="idle", description="the state before this transition")
+    target_id: str | None = Field(description="the committed, grasped or placed candidate")
     target: Vec3 | None = Field(description="Cartesian goal in the headset world frame")
+    candidates: list[str] | None = Field(
+        default=None, description="preview: the local ambiguity set N(i1) whose centroid is the goal"
+    )
     reason: str
 
 
@@ -253,10 +271,19 @@ class RobotMsg(_Message):
     """Robot state for the digital twin (emitted only when a robot plugin is configured)."""
 
     type: Literal["robot"] = "robot"
-    t: float = Field(description="server clock, seconds")
+    t: float = Field(
+        description="headset clock, seconds: the latest frame's t plus the time since it arrived, so it "
+        "compares with the client's own frame times"
+    )
     joints: tuple[float, float, float, float, float, float] = Field(description="joint angles, radians")
     tcp: Pose = Field(description="tool centre point in the headset world frame")
     gripper: Gripper
+    state: str = Field(
+        default="idle",
+        description="what the arm is doing: idle, hover, descend, close, open, lift, retreat or hold "
+        "(since 1.2)",
+    )
+    holding_id: str | None = Field(default=None, description="the object in the gripper (since 1.2)")
 
 
 class Error(_Message):

@@ -24,11 +24,12 @@ from websockets.asyncio.server import Server, ServerConnection
 from ahead import __version__
 from ahead.collect.stage import CollectStage
 from ahead.config import AheadConfig
+from ahead.control.robot_scene import RobotScene
 from ahead.core.scene import Scene
 from ahead.errors import RecordingError
 from ahead.pipeline import Pipeline, Stage
 from ahead.pipeline.items import IntentOut, SceneChanged, SessionEnded, SessionStarted
-from ahead.pipeline.stages import IntentStage, ResampleStage, RobotStage, TransformStage
+from ahead.pipeline.stages import ControllerStage, IntentStage, ResampleStage, RobotStage, TransformStage
 from ahead.plugins import INTENT, ROBOT, IntentPlugin, RobotPlugin
 from ahead.protocol.convert import scene_to_msg
 from ahead.protocol.messages import (
@@ -107,7 +108,12 @@ class Service:
             TransformStage(scene),
             IntentStage(self.intent, scene),
         ]
+        # The workspace in robot coordinates: the controller's goals and the simulator's bodies.
+        self.robot_scene = RobotScene.build(scene, self.calibration)
         if self.robot is not None:
+            stages.append(
+                ControllerStage(self.robot_scene, self.intent, config.thresholds, config.controller)
+            )
             stages.append(RobotStage(self.robot))
         self.pipeline = Pipeline(stages, sink=self._sink)
         self.controller: Session | None = None
@@ -139,7 +145,7 @@ class Service:
         gc.freeze()
         self.pipeline.start()
         if self.robot is not None:
-            await self.robot.start()
+            await self.robot.start(self.robot_scene)
         self._server = await serve(self)
         self._flusher = asyncio.create_task(self._flush_recordings(), name="recording-flush")
 
@@ -169,6 +175,7 @@ class Service:
             session.close_recording()
         self._sessions.clear()
         await asyncio.sleep(0)  # run the deferred recording writes and closes queued above
+        gc.unfreeze()  # what start() froze may be collected again (a process may start another service)
 
     async def serve_forever(self) -> None:
         if self._server is None:

@@ -55,7 +55,7 @@ HESITATION_RADIUS_M: Final = 0.30  # distractors this close to the target can dr
 CUE_HEIGHT_M: Final = 0.10  # the target cue sphere floats this far above the object's top (III-B.2)
 DWELL_THRESHOLD_S: Final = 1.0  # the Dwell baseline selects after this long near an object (IV-B)
 DWELL_RADIUS_M: Final = 0.10  # "near": palm to object centroid, what the dwell interface keeps to
-UI_DELAY_S: Final = (0.5, 1.5)  # reading and operating a UI panel, between select and execute
+UI_DELAY_S: Final = (0.5, 1.5)  # reading and operating a UI panel: menu -> select -> execute
 
 # Headset timing: jitter of the frame timestamps, dropped and repeated tracking frames.
 JITTER_SD_S: Final = 0.0015
@@ -813,7 +813,8 @@ class SyntheticOperator:
         return out
 
     def _plan_ui(self, obj: Cuboid, slot: Sphere, start: FloatArray, shoulder: FloatArray) -> _Plan:
-        """UI trials: pinch at the cue sphere, select/execute in a panel, then the same in the slot."""
+        """UI trials: pinch at the cue sphere to open its menu, select then execute on the menu's panel;
+        then the same in the slot."""
         p, rng = self.participant, self.rng
         scale = p.hand_scale
         lo, hi = aperture_range(scale)
@@ -845,13 +846,17 @@ class SyntheticOperator:
             ap_steps.append((t + close + rng.uniform(0.06, 0.12), 0.2, np.array([current - pinch_ap])))
             return t + close
 
-        t_sel = pinch(t_arrive - rng.uniform(0.0, 0.05), pre)
-        selects.append((t_sel, "object", obj.id, "select"))
+        # The pinch at the cue sphere opens the object's menu (in the headset, no message); the
+        # selection and then the grasp are pinches on the menu's panel (IV-B: "triggered via UI panels").
+        t_open = pinch(t_arrive - rng.uniform(0.0, 0.05), pre)
         panel = cue + np.array([0.0, 0.04, -0.08]) + rng.normal(0.0, 0.01, 3)
-        gaze.append((t_sel + rng.uniform(0.05, 0.2), panel))
-        t_exec = t_sel + rng.uniform(*UI_DELAY_S)
+        gaze.append((t_open + rng.uniform(0.05, 0.2), panel))
+        t_sel = t_open + rng.uniform(*UI_DELAY_S)
         poke = rng.uniform(0.25, 0.35)
-        moves.append(_Move(t_exec - poke - 0.15, poke, panel - cue + rng.normal(0.0, 0.01, 3)))
+        moves.append(_Move(t_sel - poke - 0.15, poke, panel - cue + rng.normal(0.0, 0.01, 3)))
+        pinch(t_sel - 0.17, pre)
+        selects.append((t_sel, "object", obj.id, "select"))
+        t_exec = t_sel + rng.uniform(*UI_DELAY_S)
         pinch(t_exec - 0.17, pre)
         selects.append((t_exec, "object", obj.id, "execute"))
         here = start + sum((m.delta for m in moves), np.zeros(3))
@@ -863,12 +868,14 @@ class SyntheticOperator:
         moves += t_moves
         t_gaze_slot = max(t_exec + rng.normal(0.0, 0.12), gaze[-1][0] + 0.3)
         gaze.append((t_gaze_slot, slot.centre + rng.normal(0.0, 0.3 * slot.radius, 3)))
-        t_sel2 = pinch(t_arrive_slot + rng.uniform(0.0, 0.15), pre)
-        selects.append((t_sel2, "slot", slot.id, "select"))
+        t_open2 = pinch(t_arrive_slot + rng.uniform(0.0, 0.15), pre)  # opens the slot's menu
         slot_panel = goal + np.array([0.0, 0.04, -0.08])
-        gaze.append((t_sel2 + rng.uniform(0.05, 0.2), slot_panel))
+        gaze.append((t_open2 + rng.uniform(0.05, 0.2), slot_panel))
+        t_sel2 = t_open2 + rng.uniform(*UI_DELAY_S)
+        moves.append(_Move(t_sel2 - poke - 0.15, poke, slot_panel - goal + rng.normal(0.0, 0.01, 3)))
+        pinch(t_sel2 - 0.17, pre)
+        selects.append((t_sel2, "slot", slot.id, "select"))
         t_exec2 = t_sel2 + rng.uniform(*UI_DELAY_S)
-        moves.append(_Move(t_exec2 - poke - 0.15, poke, slot_panel - goal + rng.normal(0.0, 0.01, 3)))
         pinch(t_exec2 - 0.17, pre)
         selects.append((t_exec2, "slot", slot.id, "execute"))
         reach_span = t_arrive - t_move

@@ -29,16 +29,15 @@ def test_version(capsys: pytest.CaptureFixture[str]) -> None:
     assert capsys.readouterr().out.strip() == f"ahead {__version__}"
 
 
-@pytest.mark.parametrize("robot", ["sim", "ur10e"])
-def test_unbuilt_robot_is_a_clear_error(robot: str, capsys: pytest.CaptureFixture[str]) -> None:
-    assert main(["serve", "--robot", robot]) == 2
+def test_unbuilt_robot_is_a_clear_error(capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["serve", "--robot", "ur10e"]) == 2
     err = capsys.readouterr().err
-    assert f"robot plugin '{robot}' is not available yet" in err
+    assert "robot plugin 'ur10e' is not available yet" in err and "available: sim" in err
 
 
 def test_unknown_intent_lists_the_known(capsys: pytest.CaptureFixture[str]) -> None:
     assert main(["serve", "--intent", "psychic"]) == 2
-    assert "available: ahead, nearest" in capsys.readouterr().err
+    assert "available: ahead, dwell, nearest, ui" in capsys.readouterr().err
 
 
 def test_bad_set_flag(capsys: pytest.CaptureFixture[str]) -> None:
@@ -67,18 +66,16 @@ def test_protocol_docs_are_up_to_date(tmp_path: Path) -> None:
     assert (tmp_path / "protocol.md").read_text() == (ROOT / "docs" / "protocol.md").read_text()
 
 
-def test_demo_runs_end_to_end(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
-    assert main(["demo", "--speed", "0", "--trials", "2", "--out", str(tmp_path)]) == 0
+def test_demo_runs_end_to_end_then_replays(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    # --speed 0: the simulated clock, so CI does not wait for real time (`make demo` runs in real time).
+    code = main(["demo", "--trials", "1", "--speed", "0", "--out", str(tmp_path)])
     out = capsys.readouterr().out
-    assert "robot: none" in out
+    assert code == 0, out
+    assert "intent plugin 'ahead'" in out and "MuJoCo UR10e simulator" in out
+    assert "obj_0 -> slot_0" in out and "React obj" in out
+    assert "1/1 objects ended inside their slots" in out
     assert "identical to the recording" in out
-    assert len(list(tmp_path.glob("*.mcap"))) == 1
-
-
-def test_replay_serve(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
-    assert main(["demo", "--speed", "0", "--trials", "1", "--out", str(tmp_path)]) == 0
     recording = next(tmp_path.glob("*.mcap"))
-    capsys.readouterr()
     assert main(["replay", str(recording), "--serve", "--speed", "0"]) == 0
     assert "identical to the recording" in capsys.readouterr().out
 

@@ -37,14 +37,16 @@ def test_builtin_nearest_is_found_through_its_entry_point() -> None:
 
 
 def test_unknown_name_lists_the_known_ones() -> None:
-    with pytest.raises(PluginError, match=r"unknown intent plugin 'nope'; available: ahead, nearest"):
+    with pytest.raises(
+        PluginError, match=r"unknown intent plugin 'nope'; available: ahead, dwell, nearest, ui"
+    ):
         INTENT.get("nope")
 
 
 def test_planned_robot_plugins_are_not_available_yet() -> None:
-    for name in ("sim", "ur10e"):
-        with pytest.raises(PluginNotAvailable, match="not available yet"):
-            ROBOT.get(name)
+    with pytest.raises(PluginNotAvailable, match=r"not available yet.*available: sim"):
+        ROBOT.get("ur10e")
+    assert ROBOT.names() == ["sim"]
 
 
 def test_register_and_config_validation() -> None:

@@ -433,12 +433,17 @@ def test_ui_interface_selects_instead_of_grasping(scene: Scene) -> None:
         ap = np.linalg.norm(tm.joints[:, THUMB_TIP] - tm.joints[:, INDEX_TIP], axis=1)
         obj = _obj(scene, tm.object_id)
         cue = obj.position + np.array([0.0, 0.5 * obj.size[1] + CUE_HEIGHT_M, 0.0])
+        pinch_at = 0.5 * (tm.joints[:, THUMB_TIP] + tm.joints[:, INDEX_TIP])
+        # a pinch at the cue sphere opens the menu before the selection...
+        before = (tm.times < times[0] - 0.3) & (ap < 0.03)
+        assert before.any() and np.linalg.norm(pinch_at[before] - cue, axis=1).min() < 0.05
+        # ...which is a pinch on the menu's panel, next to the cue
         i = _at(tm, times[0])
-        assert ap[i] < 0.03  # a pinch
-        assert np.linalg.norm(0.5 * (tm.joints[i, THUMB_TIP] + tm.joints[i, INDEX_TIP]) - cue) < 0.05
+        assert ap[i] < 0.03 and 0.04 < np.linalg.norm(pinch_at[i] - cue) < 0.16
         i = _at(tm, times[2])
         assert ap[i] < 0.03
-        assert np.linalg.norm(tm.joints[i, PALM] - slots[tm.slot_id].centre) < slots[tm.slot_id].radius
+        slot = slots[tm.slot_id]
+        assert np.linalg.norm(tm.joints[i, PALM] - slot.centre) < slot.radius + 0.15
 
 
 def test_dwell_interface_hovers_near_the_object_before_grasping(scene: Scene) -> None:

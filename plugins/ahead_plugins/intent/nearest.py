@@ -2,6 +2,9 @@
 
 It is reactive, not anticipatory: all probability goes to the nearest candidate. Distances are taken
 in the head-centric frame, which is a rigid transform of the world, so they equal world distances.
+
+As an interface (IV-B) the robot follows the nearest object frame by frame, and the slot is chosen as
+in Dwell, when the held object enters a slot's region.
 """
 
 from __future__ import annotations
@@ -12,7 +15,9 @@ import numpy as np
 import numpy.typing as npt
 
 from ahead.core.transform import Features
-from ahead.plugins import IntentPlugin, Phase, PluginConfig
+from ahead.plugins import IntentPlugin, Interaction, Phase, PluginConfig, Steering
+from ahead.protocol.messages import Event, Select
+from ahead_plugins.intent.selection import SlotEntry
 
 
 class NearestConfig(PluginConfig):
@@ -22,6 +27,22 @@ class NearestConfig(PluginConfig):
 class NearestIntent(IntentPlugin):
     name = "nearest"
     Config = NearestConfig
+
+    def __init__(self, config: PluginConfig) -> None:
+        super().__init__(config)
+        self.slot_entry = SlotEntry()
+
+    def reset(self) -> None:
+        self.slot_entry = SlotEntry()
+
+    def steering(self, phase: Phase) -> Steering:
+        return Steering.FOLLOW if phase is Phase.OBJECT else Steering.SELECT
+
+    def selection(self, phase: Phase) -> str | None:
+        return self.slot_entry.slot if phase is Phase.SLOT else None
+
+    def observe(self, message: Event | Select) -> Interaction | None:
+        return self.slot_entry.observe(message) if isinstance(message, Event) else None
 
     def predict(self, features: Features, phase: Phase) -> npt.NDArray[np.float64]:
         if phase is Phase.OBJECT:

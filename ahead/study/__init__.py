@@ -1,0 +1,1 @@
+"""The simulated user study (paper IV-B): conditions, statistics and report."""
