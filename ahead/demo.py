@@ -63,13 +63,13 @@ def timeline(r: TrialRecord, transitions: list[dict[str, Any]]) -> str:
         return " never" if v is None else f"{v:5.2f}s"
 
     o = r.t_start
+    pad = " " * len(f"{r.object_id} -> {r.slot_id}  ")
     return (
-        f"{r.object_id} -> {r.slot_id}  onset {_at(r.onset_obj, o)}  preview {_at(preview, o)}"
-        f"  commit {commit_str(commit, r.object_id)}  grasp {_at(grasp, o)}"
-        f"  | slot preview {_at(s_preview, o)}  commit {commit_str(s_commit, r.slot_id)}"
-        f"  release {_at(place, o)}  placed {_at(r.placed_at, o)}"
-        f"  | React obj {react(r.react_obj)} slot {react(r.react_slot)}"
-        f"  {'in slot' if r.success else 'MISSED'}"
+        f"{r.object_id} -> {r.slot_id}  object: onset {_at(r.onset_obj, o)}  preview {_at(preview, o)}"
+        f"  commit {commit_str(commit, r.object_id)}  grasp {_at(grasp, o)}      React {react(r.react_obj)}\n"
+        f"  {pad}slot:   preview {_at(s_preview, o)}  commit {commit_str(s_commit, r.slot_id)}"
+        f"  release {_at(place, o)}  placed {_at(r.placed_at, o)}  React {react(r.react_slot)}"
+        f"  {'in its slot' if r.success else 'NOT in its slot'}"
     )
 
 
@@ -123,7 +123,8 @@ async def run_demo(
         f"transitions, {len(received.robot)} robot states, {len(received.errors)} errors; "
         f"frame-to-intent latency p50 {np.percentile(lat, 50):.0f} us, p99 {np.percentile(lat, 99):.0f} us"
     )
-    print("\nper-trial timeline (seconds from the trial's start cue; React as in the paper's IV-B):")
+    print("\nper-trial timeline (seconds from the trial's start cue; React as in the paper's IV-B,")
+    print("from the reach onset, and from the transport onset for the slot):")
     for r in records:
         print("  " + timeline(r, received.controller))
     placed = sum(r.success for r in records)

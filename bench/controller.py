@@ -79,10 +79,10 @@ def pct(values: Any, q: float) -> float:
     return round(float(np.percentile(np.asarray(values), q)), 1)
 
 
-async def run(seconds: float, robot: bool) -> dict[str, Any]:
+async def run(seconds: float, robot: bool, threads: int) -> dict[str, Any]:
     from ahead.server import Service
 
-    overrides: dict[str, Any] = {"server.port": 0, "recording.enabled": False}
+    overrides: dict[str, Any] = {"server.port": 0, "recording.enabled": False, "intent.threads": threads}
     if robot:
         overrides["robot"] = {"type": "sim", "clock": "wall"}
     config = load_config(ROOT / "configs" / "default.yaml", overrides)
@@ -126,7 +126,7 @@ async def run(seconds: float, robot: bool) -> dict[str, Any]:
                 "control_period_late_p50_ms": pct(late_ms, 50),
                 "control_period_late_p99_ms": pct(late_ms, 99),
                 "control_period_late_max_ms": round(float(late_ms.max()), 1),
-                "commands": len(sim.log),  # type: ignore[union-attr]
+                "robot_events": len(sim.log),  # type: ignore[union-attr]
             }
     return out
 
@@ -135,16 +135,18 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--seconds", type=float, default=30.0)
     ap.add_argument("--out", type=Path, default=ROOT / "bench" / "results" / "controller.json")
+    ap.add_argument("--threads", type=int, default=2, help="onnxruntime intra-op threads (intent.threads)")
     ap.add_argument("--client", help=argparse.SUPPRESS)
     args = ap.parse_args()
     if args.client:
         asyncio.run(client_main(args.client, args.seconds))
         return
-    baseline = asyncio.run(run(args.seconds, robot=False))
-    served = asyncio.run(run(args.seconds, robot=True))
+    baseline = asyncio.run(run(args.seconds, robot=False, threads=args.threads))
+    served = asyncio.run(run(args.seconds, robot=True, threads=args.threads))
     result = {
         "machine": f"{platform.machine()}, python {platform.python_version()}",
         "seconds": args.seconds,
+        "intent_threads": args.threads,
         "baseline_intent_only": baseline,
         "with_controller_and_sim": served,
         "ratio_p99_robot_target_over_intent_only": round(

@@ -11,7 +11,7 @@ intent:
   type: ahead            # the learned model (weights/README.md); `nearest` is the paper's baseline
   object_model: weights/ahead-object.onnx
   slot_model: weights/ahead-slot.onnx
-  threads: 1             # onnxruntime intra-op threads: one is fastest at batch 1
+  threads: 2             # onnxruntime intra-op threads: two are faster here (bench/results/inference.json)
 robot: null              # none: predict intent only; `--robot sim` (MuJoCo UR10e) adds the controller
 controller:              # the preview/commit policy (III-D); distances come from `thresholds`
   latch: 0.65            # a hypothesis is latched above this probability...

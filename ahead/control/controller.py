@@ -18,6 +18,7 @@ client, robot-frame goal for the arm). A grasp while holding or a release while 
 
 from __future__ import annotations
 
+from collections import deque
 from dataclasses import dataclass, field
 from typing import Literal
 
@@ -60,7 +61,7 @@ class Controller:
         self.holding: str | None = None  # the object the operator grasped
         self._slot_entry: str | None = None
         self.policy = self._policy(Phase.OBJECT)
-        self.transitions: list[Transition] = []
+        self.transitions: deque[Transition] = deque(maxlen=10_000)  # the latest, for inspection
 
     # ------------------------------------------------------------------ inputs
 

@@ -34,6 +34,7 @@ waits: the grasps and places the operator has made are carried out.
 
 from __future__ import annotations
 
+import logging
 import math
 from collections import deque
 from dataclasses import dataclass, field
@@ -49,6 +50,8 @@ from ahead.motion.goals import Goal, GraspGoal, HoldGoal, HoverGoal, PlaceGoal, 
 from ahead.motion.kinematics import IKError, UR10eKinematics, yaw_of
 from ahead.motion.trajectory import CartesianLimits, CartesianTrajectory
 from ahead.motion.workspace import Workspace
+
+log = logging.getLogger(__name__)
 
 _SPEED_LIMITS = np.array(ur10e.JOINT_SPEED_LIMITS)
 _GRASP_CLEARANCE_M = 0.005  # the open fingers must clear the box by this much in total
@@ -376,6 +379,7 @@ class MotionExecutor:
                 f"{what} target {np.round(point, 3).tolist()} -> {np.round(p, 3).tolist()}: "
                 + "; ".join(r for r in reasons if r)
             )
+            log.warning("clamped: %s", self.last_clamp)
         return p
 
     # -- the tick ----------------------------------------------------------------------------------

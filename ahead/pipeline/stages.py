@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import logging
 import math
 import time
 from collections import deque
@@ -35,6 +36,8 @@ from ahead.pipeline.items import (
 from ahead.pipeline.runner import Stage
 from ahead.plugins import IntentPlugin, Phase, RobotPlugin
 from ahead.protocol.messages import ControllerMsg, Intent
+
+log = logging.getLogger(__name__)
 
 
 class ResampleStage(Stage):
@@ -196,7 +199,10 @@ class ControllerStage(Stage):
     async def process(self, item: object) -> Sequence[object]:
         if isinstance(item, IntentOut):
             m = item.message
-            if m.ready:
+            if m.phase != self.controller.phase.value:
+                # Only after a grasp or release the controller refused (logged there): skip, don't guess.
+                out = []
+            elif m.ready:
                 assert item.palm is not None
                 self._palm = item.palm
                 out = self.controller.on_intent(m.t, tuple(m.candidates), m.probs, item.palm, m.selected)
@@ -225,6 +231,15 @@ class ControllerStage(Stage):
             return (item,)
         if not out:
             return (item,)
+        for tr in out:
+            log.info(
+                "controller %s: %s -> %s%s (%s)",
+                tr.phase.value,
+                tr.previous,
+                tr.state,
+                f" {tr.target_id}" if tr.target_id else "",
+                tr.reason,
+            )
         received = getattr(item, "received_ns", 0)
         # Goals first: the arm gets its new target before anything is sent to the clients.
         goals: list[object] = [GoalOut(tr.goal, tr.t, received) for tr in out if tr.goal is not None]

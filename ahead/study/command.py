@@ -23,7 +23,7 @@ from tqdm import tqdm
 
 from ahead.config import AheadConfig
 from ahead.study.report import box_plots, posthoc_table, react_table
-from ahead.study.run import CONDITIONS, LABELS, PAPER_REACT, run_participant
+from ahead.study.run import CONDITIONS, LABELS, PAPER_REACT, RATE_HZ, run_participant
 from ahead.study.stats import describe, friedman, order_for
 from ahead.synth.participants import participant
 
@@ -62,7 +62,14 @@ def run_study(
                 bar.update()
     bar.close()
     wall = time.perf_counter() - start
-    results = {"participants": who, "trials": trials, "wall_s": wall, "conditions": rows}
+    simulated = sum(r["frames"] for r in rows) / RATE_HZ  # headset time the sessions spanned
+    results = {
+        "participants": who,
+        "trials": trials,
+        "wall_s": wall,
+        "simulated_s": simulated,
+        "conditions": rows,
+    }
     (out / "results.json").write_text(json.dumps(results, indent=1))
     write_report(results, out)
     return results
@@ -157,7 +164,9 @@ def write_report(results: dict[str, Any], out: Path) -> Path:
         f"{n} simulated participants (unseen by the model: `random:<seed>` draws from the synthetic "
         "population) "
         f"x 4 interfaces x {results['trials']} objects into their slots on the study layout, conditions in a "
-        f"balanced Latin-square order; {results['wall_s']:.0f} s of wall time "
+        f"balanced Latin-square order; {results['simulated_s'] / 60:.0f} min of simulated sessions in "
+        f"{results['wall_s'] / 60:.1f} min of wall time "
+        f"({results['simulated_s'] / results['wall_s']:.0f}x real time) "
         f"(`ahead study --participants {n} --trials {results['trials']}`).",
         "",
         "React is measured as in the paper: from the palm leaving a 0.1 m sphere around its start position "

@@ -302,11 +302,11 @@ def _react(
 
 def study_config(base: AheadConfig, condition: str) -> AheadConfig:
     """The service for one condition: its interface, the simulator on the headset clock, no pacing."""
-    intent = (
-        dict(base.intent)
-        if condition == "ahead" and base.intent.get("type") == "ahead"
-        else {"type": condition}
-    )
+    if condition == "ahead" and base.intent.get("type") == "ahead":
+        # One onnxruntime thread: participants run in parallel processes, one per core.
+        intent = {**base.intent, "threads": 1}
+    else:
+        intent = {"type": condition}
     robot = dict(base.robot or {"type": "sim"})
     robot.update({"type": "sim", "clock": "headset", "state_hz": RATE_HZ})
     return base.model_copy(

@@ -72,7 +72,7 @@ def test_demo_runs_end_to_end_then_replays(tmp_path: Path, capsys: pytest.Captur
     out = capsys.readouterr().out
     assert code == 0, out
     assert "intent plugin 'ahead'" in out and "MuJoCo UR10e simulator" in out
-    assert "obj_0 -> slot_0" in out and "React obj" in out
+    assert "obj_0 -> slot_0" in out and "React" in out and "in its slot" in out
     assert "1/1 objects ended inside their slots" in out
     assert "identical to the recording" in out
     recording = next(tmp_path.glob("*.mcap"))

@@ -13,15 +13,19 @@ from ahead.study.run import run_condition
 from ahead.synth.participants import participant
 
 
-@pytest.mark.parametrize("condition", ["ui", "nearest"])
+@pytest.mark.parametrize("condition", ["ui", "dwell", "nearest", "ahead"])
 async def test_a_condition_moves_the_objects_into_their_slots(condition: str) -> None:
-    record = await run_condition(load_config(), participant("random:3"), condition, trials=1, seed=3)
+    config = load_config()
+    record = await run_condition(config, participant("random:3"), condition, trials=1, seed=3)
     [trial] = record.trials
     assert trial.grasped and trial.success, trial
     assert trial.placed_at is not None and record.completion_s is not None and record.completion_s > 0
     assert trial.react_obj is not None and 0.0 <= trial.react_obj < 5.0
     assert trial.react_slot is not None and 0.0 <= trial.react_slot < 5.0
-    assert trial.commits_obj and trial.commits_obj[-1] == trial.object_id  # the robot ended on the target
+    if condition == "ahead" and config.thresholds.object.d_top1 is None:
+        assert trial.commits_obj == []  # the shipped object model never reaches Top-1 0.8: preview only
+    else:
+        assert trial.commits_obj and trial.commits_obj[-1] == trial.object_id  # it ended on the target
     assert trial.commits_slot == [trial.slot_id]
 
 
