@@ -238,8 +238,9 @@ def _run(args: argparse.Namespace) -> int:
             out=args.out,
             seed=args.seed,
         )
-        print(f"report: {args.out / 'report.md'}")
-        print((args.out / "report.md").read_text().split("## Targets")[0].split("## Reaction time")[1])
+        report = (args.out / "report.md").read_text()
+        print(report[report.index("## Reaction time") : report.index("## Task success")].rstrip())
+        print(f"\nfull report: {args.out / 'report.md'}")
         return 0
     if args.command == "operator":
         from ahead.synth.quest import run_operator

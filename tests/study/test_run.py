@@ -7,8 +7,8 @@ from pathlib import Path
 
 import pytest
 
+from ahead.cli import main
 from ahead.config import load_config
-from ahead.study.command import run_study
 from ahead.study.run import run_condition
 from ahead.synth.participants import participant
 
@@ -30,9 +30,12 @@ async def test_a_condition_moves_the_objects_into_their_slots(condition: str) ->
 
 
 @pytest.mark.slow
-def test_a_small_study_writes_its_report(tmp_path: Path) -> None:
-    results = run_study(load_config(), participants=2, trials=1, jobs=1, out=tmp_path)
-    assert len(results["conditions"]) == 8
+def test_a_small_study_writes_its_report(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["study", "--participants", "2", "--trials", "1", "--jobs", "1", "--out", str(tmp_path)]) == 0
+    out = capsys.readouterr().out
+    assert "| React_obj [s] |" in out and "## Targets" in out and "full report" in out
+    results = json.loads((tmp_path / "results.json").read_text())
+    assert len(results["conditions"]) == 8 and results["simulated_s"] > results["wall_s"]
     report = (tmp_path / "report.md").read_text()
     assert "| React_obj [s] |" in report and "| React_slot [s] |" in report and "## Targets" in report
     metrics = json.loads((tmp_path / "metrics.json").read_text())
