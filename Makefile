@@ -37,6 +37,7 @@ bench: $(STAMP)
 	$(BIN)/python bench/inference.py
 	$(BIN)/python bench/sim.py
 	$(BIN)/python bench/controller.py
+	$(BIN)/python bench/servo.py
 
 # The paper-sized synthetic dataset (about 20 s) and the shipped weights (two models, 12 min each).
 DATA := data/paper

@@ -40,7 +40,8 @@ def _parser() -> argparse.ArgumentParser:
     serve = sub.add_parser("serve", help="run the service: WebSocket ingest, intent prediction, robot")
     _add_config_flags(serve)
     serve.add_argument("--robot", help="robot plugin: sim or ur10e (default from config: none)")
-    serve.add_argument("--host", help="address to bind (default 127.0.0.1)")
+    serve.add_argument("--bind", help="address the service listens on (default 127.0.0.1)")
+    serve.add_argument("--host", help="the robot controller's address (with --robot ur10e)")
     serve.add_argument("--port", type=int, help="port to bind (default 8765; 0 = any free port)")
     serve.add_argument("--auth-token", help="token clients must send in hello")
     serve.add_argument("--insecure", action="store_true", help="allow a non-loopback bind without a token")
@@ -132,7 +133,7 @@ def _parser() -> argparse.ArgumentParser:
     collect.add_argument("--out", type=Path, required=True)
     collect.add_argument("--seed", type=int, default=0)
     collect.add_argument("--config", type=Path)
-    collect.add_argument("--host")
+    collect.add_argument("--bind", help="address to listen on (default 127.0.0.1)")
     collect.add_argument("--port", type=int)
     collect.add_argument("--auth-token")
     collect.add_argument("--insecure", action="store_true")
@@ -151,6 +152,21 @@ def _parser() -> argparse.ArgumentParser:
         "--seed", type=int, default=1000, help="participants are random:SEED, random:SEED+1..."
     )
     study.add_argument("--out", type=Path, default=Path("bench/results/study"))
+
+    emulate = sub.add_parser("emulate", help="a robot controller emulator on 127.0.0.1 (for tests and demos)")
+    emulate.add_argument("robot", choices=["ur10e"])
+    emulate.add_argument("--rtde-port", type=int, default=30004)
+    emulate.add_argument("--secondary-port", type=int, default=30002)
+    emulate.add_argument("--dashboard-port", type=int, default=29999)
+    emulate.add_argument("--gripper-port", type=int, default=63352)
+
+    robot = sub.add_parser("robot", help="robot diagnostics")
+    rsub = robot.add_subparsers(dest="robot_command", required=True, metavar="ACTION")
+    check = rsub.add_parser("check", help="connect, print versions, modes and limits; never moves the arm")
+    check.add_argument("--host", required=True, help="the UR controller's address (127.0.0.1: the emulator)")
+    check.add_argument("--rtde-port", type=int, default=30004)
+    check.add_argument("--dashboard-port", type=int, default=29999)
+    check.add_argument("--gripper-port", type=int, default=63352)
 
     from ahead.model.commands import add_parsers  # train, eval, export (torch is imported when they run)
 
@@ -173,7 +189,8 @@ def _overrides(args: argparse.Namespace) -> dict[str, Any]:
         "intent": ("intent", lambda v: {"type": v}),
         "scene": ("scene", str),
         "robot": ("robot", lambda v: None if v == "none" else {"type": v}),
-        "host": ("server.host", str),
+        "bind": ("server.host", str),
+        "host": ("robot.host", str),
         "port": ("server.port", int),
         "auth_token": ("server.auth_token", str),
         "tls_cert": ("server.tls_cert", str),
@@ -226,6 +243,13 @@ def _run(args: argparse.Namespace) -> int:
         )
     if args.command == "dataset":
         return _dataset(args)
+    if args.command == "emulate":
+        return asyncio.run(_emulate(args))
+    if args.command == "robot":
+        from ahead.ur.check import CheckPorts, robot_check
+
+        ports = CheckPorts(args.rtde_port, args.dashboard_port, args.gripper_port)
+        return asyncio.run(robot_check(args.host, ports))
     if args.command == "study":
         from ahead.study.command import run_study
 
@@ -400,4 +424,29 @@ async def _replay(args: argparse.Namespace) -> int:
         print(f"  error {err['code']} at {err['field']}: {err['message']}")
     if result.recorded_intents:
         print(result.compare().describe())
+    return 0
+
+
+async def _emulate(args: argparse.Namespace) -> int:
+    from ahead.ur.emulator.controller import EmulatedController, EmulatorPorts
+
+    ports = EmulatorPorts(args.rtde_port, args.secondary_port, args.dashboard_port, args.gripper_port)
+    stop = asyncio.Event()
+    loop = asyncio.get_running_loop()
+    for sig in (signal.SIGINT, signal.SIGTERM):
+        with contextlib.suppress(NotImplementedError):
+            loop.add_signal_handler(sig, stop.set)
+    try:
+        async with EmulatedController(ports) as ur:
+            print(
+                f"UR10e emulator on 127.0.0.1: RTDE {ur.rtde.port}, secondary {ur.secondary.port}, "
+                f"dashboard {ur.dashboard.port}, gripper {ur.gripper.port}; Ctrl-C to stop",
+                flush=True,
+            )
+            await stop.wait()
+    except OSError as exc:
+        raise AheadError(
+            f"cannot start the emulator: {exc}; is another emulator or a robot driver running?"
+        ) from None
+    print("stopped")
     return 0

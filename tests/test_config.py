@@ -42,8 +42,8 @@ def test_plugin_blocks_are_validated_by_the_plugin() -> None:
         load_config(None, {"intent": {"type": "magic"}})
     with pytest.raises(ConfigError, match=r"intent\.radius: Extra inputs"):
         load_config(None, {"intent": {"type": "nearest", "radius": 1}})
-    with pytest.raises(ConfigError, match=r"robot plugin 'ur10e' is not available yet"):
-        load_config(None, {"robot": {"type": "ur10e"}})
+    with pytest.raises(ConfigError, match=r"robot\.gain: Input should be greater than or equal to 100"):
+        load_config(None, {"robot": {"type": "ur10e", "gain": 5}})
     with pytest.raises(ConfigError, match=r"robot\.clock: Input should be 'wall' or 'headset'"):
         load_config(None, {"robot": {"type": "sim", "clock": "sundial"}})
     with pytest.raises(ConfigError, match=r"robot\.motion\.h_clear: Input should be greater than 0"):

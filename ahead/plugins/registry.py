@@ -125,9 +125,4 @@ def _describe(exc: ValidationError, field: str) -> str:
 
 
 INTENT: Registry[IntentPlugin] = Registry("intent", "ahead.intent", IntentPlugin)
-ROBOT: Registry[RobotPlugin] = Registry(
-    "robot",
-    "ahead.robot",
-    RobotPlugin,
-    planned={"ur10e": "the UR10e RTDE driver lands with the real-robot work"},
-)
+ROBOT: Registry[RobotPlugin] = Registry("robot", "ahead.robot", RobotPlugin)

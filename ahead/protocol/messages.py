@@ -280,8 +280,8 @@ class RobotMsg(_Message):
     gripper: Gripper
     state: str = Field(
         default="idle",
-        description="what the arm is doing: idle, hover, descend, close, open, lift, retreat or hold "
-        "(since 1.2)",
+        description="what the arm is doing: idle, hover, descend, close, open, lift, retreat or hold; a real "
+        "arm also reports protective_stop and disconnected, when it holds until cleared (since 1.2)",
     )
     holding_id: str | None = Field(default=None, description="the object in the gripper (since 1.2)")
 

@@ -29,10 +29,11 @@ def test_version(capsys: pytest.CaptureFixture[str]) -> None:
     assert capsys.readouterr().out.strip() == f"ahead {__version__}"
 
 
-def test_unbuilt_robot_is_a_clear_error(capsys: pytest.CaptureFixture[str]) -> None:
-    assert main(["serve", "--robot", "ur10e"]) == 2
+def test_serve_without_a_reachable_robot_is_a_clear_error(capsys: pytest.CaptureFixture[str]) -> None:
+    # Nothing listens on this port: the driver says where it looked and what to check.
+    assert main(["serve", "--set", "robot={type: ur10e, dashboard_port: 9}"]) == 2
     err = capsys.readouterr().err
-    assert "robot plugin 'ur10e' is not available yet" in err and "available: sim" in err
+    assert "cannot reach the dashboard server at 127.0.0.1:9" in err and "check the robot is on" in err
 
 
 def test_unknown_intent_lists_the_known(capsys: pytest.CaptureFixture[str]) -> None:

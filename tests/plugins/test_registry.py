@@ -43,10 +43,11 @@ def test_unknown_name_lists_the_known_ones() -> None:
         INTENT.get("nope")
 
 
-def test_planned_robot_plugins_are_not_available_yet() -> None:
-    with pytest.raises(PluginNotAvailable, match=r"not available yet.*available: sim"):
-        ROBOT.get("ur10e")
-    assert ROBOT.names() == ["sim"]
+def test_planned_plugins_are_not_available_yet() -> None:
+    assert ROBOT.names() == ["sim", "ur10e"]
+    planned = Registry("robot", "ahead.test-none", RobotPlugin, planned={"arm9": "it lands next year"})
+    with pytest.raises(PluginNotAvailable, match=r"'arm9' is not available yet \(it lands next year\)"):
+        planned.get("arm9")
 
 
 def test_register_and_config_validation() -> None:

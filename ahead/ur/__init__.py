@@ -1,0 +1,1 @@
+"""Universal Robots e-series: RTDE, dashboard, URScript, Robotiq gripper, and a controller emulator."""

@@ -1,0 +1,180 @@
+"""The arm behind the controller emulator, I/O-free: joints that follow the servo program's set-points.
+
+It does what AHEAD's URScript servo program (``ahead.ur.urscript``) makes the real controller do, and
+fails the way the real one fails:
+
+* a program plays only in robot mode RUNNING, safety NORMAL;
+* while it plays, the joints move toward the set-point registers (command 1) or the last target they
+  read (0), or stop and end the program (2), never faster than the UR10e's joint speed limits nor
+  outside its joint limits;
+* the watchdog: if no RTDE input package updates its register for longer than ``1 / watchdog_hz``
+  (``rtde_set_watchdog(..., "stop")``: updates count, not changes of value), the program stops and
+  the arm decelerates to rest;
+* a protective stop (injected) halts the arm at once, stops the program and sets safety mode 3 until
+  it is unlocked; a fresh program (and command) is needed to move again.
+"""
+
+from __future__ import annotations
+
+import logging
+import math
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+
+import numpy as np
+import numpy.typing as npt
+
+from ahead.core.geometry import FloatArray, matrix_to_quat
+from ahead.motion import ur10e
+from ahead.motion.kinematics import UR10eKinematics
+from ahead.ur.safety import RobotMode, SafetyMode
+
+log = logging.getLogger(__name__)
+
+_SPEED = np.array(ur10e.JOINT_SPEED_LIMITS)
+_LOWER = np.array([lo for lo, _ in ur10e.JOINT_LIMITS_RAD])
+_UPPER = np.array([hi for _, hi in ur10e.JOINT_LIMITS_RAD])
+STOP_DECELERATION = 10.0  # rad/s^2, about a stopj
+
+
+class RuntimeState:
+    STOPPING, STOPPED, PLAYING, PAUSING, PAUSED, RESUMING = range(6)
+
+
+@dataclass(frozen=True)
+class ServoProgram:
+    """What the emulator needs to know about a running servo program (read from its URScript)."""
+
+    name: str
+    setpoint_register: int  # input_double_register_N .. N+5: the six joint set-points
+    command_register: int  # input_int_register_N: 0 hold, 1 servo, 2 stop
+    watchdog_register: int | None  # input_int_register_N the client must keep updating
+    watchdog_hz: float = 10.0
+
+
+@dataclass
+class EmulatedArm:
+    q: FloatArray = field(default_factory=lambda: ur10e.HOME_Q.copy())
+    robot_mode: int = RobotMode.RUNNING
+    safety_mode: int = SafetyMode.NORMAL
+    runtime_state: int = RuntimeState.STOPPED
+    time: float = 0.0
+
+    def __post_init__(self) -> None:
+        self.q = np.asarray(self.q, dtype=np.float64).reshape(6).copy()
+        self.qd = np.zeros(6)
+        self.target = self.q.copy()
+        self.program: ServoProgram | None = None
+        self.kinematics = UR10eKinematics()
+        self.events: list[tuple[float, str]] = []  # (time, what happened), for tests and logs
+        self._updated: dict[str, float] = {}  # input register -> time of its latest RTDE update
+
+    # ------------------------------------------------------------------ control
+
+    def play(self, program: ServoProgram) -> bool:
+        """Start a program (a new one replaces the old); refused unless the arm may move."""
+        if self.robot_mode != RobotMode.RUNNING or self.safety_mode != SafetyMode.NORMAL:
+            self._event(
+                f"program {program.name} refused: robot mode {self.robot_mode}, safety {self.safety_mode}"
+            )
+            return False
+        self.program = program
+        self.runtime_state = RuntimeState.PLAYING
+        self._started = self.time
+        self.target = self.q.copy()
+        self._event(f"program {program.name} playing")
+        return True
+
+    def stop_program(self, why: str) -> None:
+        if self.program is not None:
+            self._event(f"program {self.program.name} stopped: {why}")
+        self.program = None
+        self.runtime_state = RuntimeState.STOPPED
+        self.target = self.q.copy()
+
+    def protective_stop(self) -> None:
+        """Injected fault: halt at once, like the real safety system."""
+        self.safety_mode = SafetyMode.PROTECTIVE_STOP
+        self.qd[:] = 0.0
+        self.stop_program("protective stop")
+
+    def unlock_protective_stop(self) -> bool:
+        if self.safety_mode != SafetyMode.PROTECTIVE_STOP:
+            return False
+        self.safety_mode = SafetyMode.NORMAL
+        self._event("protective stop unlocked")
+        return True
+
+    def input_updated(self, name: str) -> None:
+        """An RTDE input package set ``name`` now (feeds the watchdog)."""
+        self._updated[name] = self.time
+
+    # ------------------------------------------------------------------ time
+
+    def step(self, dt: float, inputs: Mapping[str, object]) -> None:
+        """Advance ``dt`` seconds with the current RTDE input registers."""
+        self.time += dt
+        program = self.program
+        if program is not None:
+            self._watchdog(program)
+        program = self.program
+        if program is not None:
+            command = inputs.get(f"input_int_register_{program.command_register}", 0)
+            if command == 1:
+                values = [
+                    inputs.get(f"input_double_register_{program.setpoint_register + k}") for k in range(6)
+                ]
+                if all(isinstance(v, float | int) for v in values):
+                    self.target = np.clip(np.array(values, dtype=np.float64), _LOWER, _UPPER)
+            elif command == 2:
+                self.stop_program("stop command")
+            # 0 (or anything else): the program keeps servoing to the last target, as the URScript does
+        if self.safety_mode != SafetyMode.NORMAL:
+            self.qd[:] = 0.0
+            return
+        if self.program is None:  # decelerate to rest, as stopj does
+            speed = np.maximum(np.abs(self.qd) - STOP_DECELERATION * dt, 0.0)
+            self.qd = np.sign(self.qd) * speed
+        else:
+            self.qd = np.clip((self.target - self.q) / dt, -_SPEED, _SPEED)
+        self.q = np.clip(self.q + self.qd * dt, _LOWER, _UPPER)
+
+    def _watchdog(self, program: ServoProgram) -> None:
+        if program.watchdog_register is None:
+            return
+        name = f"input_int_register_{program.watchdog_register}"
+        since = max(self._updated.get(name, self._started), self._started)
+        if self.time - since > 1.0 / program.watchdog_hz:
+            self.stop_program(
+                f"watchdog: no update of {name} for {self.time - since:.3f} s "
+                f"(limit {1.0 / program.watchdog_hz:.3f} s)"
+            )
+
+    # ------------------------------------------------------------------ what RTDE reports
+
+    def outputs(self) -> dict[str, object]:
+        pos, rot = self.kinematics.fk(self.q)
+        return {
+            "timestamp": self.time,
+            "actual_q": self.q.tolist(),
+            "actual_qd": self.qd.tolist(),
+            "target_q": self.target.tolist(),
+            "actual_TCP_pose": [*pos.tolist(), *rotation_vector(rot).tolist()],
+            "robot_mode": int(self.robot_mode),
+            "safety_mode": int(self.safety_mode),
+            "runtime_state": int(self.runtime_state),
+        }
+
+    def _event(self, what: str) -> None:
+        self.events.append((self.time, what))
+        log.info("emulated arm: %s", what)
+
+
+def rotation_vector(rot: npt.ArrayLike) -> FloatArray:
+    """Axis-angle (rx, ry, rz) of a rotation matrix, as UR poses give orientations."""
+    x, y, z, w = matrix_to_quat(rot)
+    s = math.sqrt(x * x + y * y + z * z)
+    if s < 1e-12:
+        return np.zeros(3)
+    angle = 2.0 * math.atan2(s, w)
+    return np.array([x, y, z]) / s * angle

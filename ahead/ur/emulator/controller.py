@@ -1,0 +1,179 @@
+"""The whole emulated UR10e controller (`ahead emulate ur10e`): RTDE, the secondary interface, the
+dashboard and the gripper socket on 127.0.0.1, and an arm stepped at 500 Hz.
+
+The parts share state the way the real controller's do:
+
+* a URScript program sent to the secondary interface starts at once (as on the real controller) if
+  the arm may move; its register layout (set-points, command, watchdog) is read from its text;
+* the arm follows it from the RTDE input registers, and its joints, TCP, modes and runtime state are
+  what RTDE publishes;
+* the dashboard's power, brake and remote-control state gate the arm; a protective stop injected on
+  either side shows on both, and the watchdog or a stop ends the program on the secondary side too.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import contextlib
+import logging
+import re
+import time
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+
+import numpy as np
+import numpy.typing as npt
+
+from ahead.motion import ur10e
+from ahead.ur.emulator.arm import EmulatedArm, ServoProgram
+from ahead.ur.emulator.dashboard import DashboardServer, DashboardState
+from ahead.ur.emulator.gripper import GripperServer
+from ahead.ur.emulator.rtde_server import ControllerState, RTDEServer
+from ahead.ur.emulator.secondary import ProgramState, SecondaryServer
+from ahead.ur.rtde.codec import Value
+from ahead.ur.safety import RobotMode, SafetyMode
+
+log = logging.getLogger(__name__)
+
+_FLOAT_REG = re.compile(r"read_input_float_register\((\d+)\)")
+_INT_REG = re.compile(r"read_input_integer_register\((\d+)\)")
+
+
+@dataclass(frozen=True)
+class EmulatorPorts:
+    rtde: int = 30004
+    secondary: int = 30002
+    dashboard: int = 29999
+    gripper: int = 63352
+
+    @classmethod
+    def ephemeral(cls) -> EmulatorPorts:
+        """Free ports for tests (0 = let the OS pick)."""
+        return cls(0, 0, 0, 0)
+
+
+@dataclass
+class _TrackedState(ControllerState):
+    """Remembers which inputs each package updated: the watchdog counts updates, not values."""
+
+    updated: set[str] = field(default_factory=set)
+
+    def apply_inputs(self, values: Mapping[str, Value]) -> None:
+        super().apply_inputs(values)
+        self.updated.update(values)
+
+
+def servo_layout(
+    name: str, text: str, watchdog_register: int | None, watchdog_hz: float | None
+) -> ServoProgram:
+    """The registers a servo program reads, from its URScript text."""
+    floats = sorted({int(m) for m in _FLOAT_REG.findall(text)})
+    ints = sorted({int(m) for m in _INT_REG.findall(text)})
+    return ServoProgram(
+        name,
+        setpoint_register=floats[0] if floats else 24,
+        command_register=ints[0] if ints else 24,
+        watchdog_register=watchdog_register,
+        watchdog_hz=watchdog_hz or 10.0,
+    )
+
+
+class EmulatedController:
+    def __init__(
+        self, ports: EmulatorPorts | None = None, *, q0: npt.ArrayLike = ur10e.HOME_Q, rate_hz: float = 500.0
+    ) -> None:
+        self.ports = ports or EmulatorPorts()
+        self.state = _TrackedState()
+        self.arm = EmulatedArm(np.asarray(q0, dtype=np.float64))
+        self.dashboard_state = DashboardState()
+        self.programs = ProgramState()
+        self.rtde = RTDEServer(self.state, port=self.ports.rtde)
+        self.secondary = SecondaryServer(self.programs, port=self.ports.secondary)
+        self.dashboard = DashboardServer(self.dashboard_state, port=self.ports.dashboard)
+        self.gripper = GripperServer(port=self.ports.gripper)
+        self.dt = 1.0 / rate_hz
+        self._task: asyncio.Task[None] | None = None
+        self._seen_programs = 0
+        self.programs.listeners.append(self._on_program)
+        self.state.update(self.arm.outputs())
+
+    async def start(self) -> None:
+        for server in (self.rtde, self.secondary, self.dashboard, self.gripper):
+            await server.start()
+        self._task = asyncio.create_task(self._run(), name="ur-emulator-arm")
+        log.info(
+            "UR10e emulator on 127.0.0.1: RTDE %d, secondary %d, dashboard %d, gripper %d",
+            self.rtde.port,
+            self.secondary.port,
+            self.dashboard.port,
+            self.gripper.port,
+        )
+
+    async def close(self) -> None:
+        if self._task is not None:
+            self._task.cancel()
+            with contextlib.suppress(asyncio.CancelledError):
+                await self._task
+            self._task = None
+        for server in (self.gripper, self.dashboard, self.secondary, self.rtde):
+            await server.close()
+
+    async def __aenter__(self) -> EmulatedController:
+        await self.start()
+        return self
+
+    async def __aexit__(self, *exc: object) -> None:
+        await self.close()
+
+    # ------------------------------------------------------------------ faults
+
+    def protective_stop(self) -> None:
+        self.dashboard_state.protective_stop()
+        self.arm.protective_stop()
+        self.programs.stop("protective stop")
+
+    # ------------------------------------------------------------------ the arm
+
+    def _on_program(self, programs: ProgramState) -> None:
+        if programs.received == self._seen_programs or not programs.running or programs.program is None:
+            if not programs.running and self.arm.program is not None:
+                self.arm.stop_program("stopped on the secondary interface")
+            return
+        self._seen_programs = programs.received
+        p = programs.program
+        layout = servo_layout(p.name, p.text, p.watchdog_register, p.watchdog_hz)
+        if not self.arm.play(layout):
+            programs.stop("the arm may not move (robot mode or safety mode)")
+        else:
+            self.dashboard_state.program_state = "PLAYING"
+
+    def step(self, dt: float) -> None:
+        """One control period: dashboard gates -> arm -> what RTDE publishes."""
+        dash, arm = self.dashboard_state, self.arm
+        arm.robot_mode = (
+            RobotMode[dash.robot_mode] if dash.robot_mode in RobotMode.__members__ else arm.robot_mode
+        )
+        if dash.safety_mode == "PROTECTIVE_STOP" and arm.safety_mode == SafetyMode.NORMAL:
+            arm.protective_stop()
+            self.programs.stop("protective stop")
+        elif dash.safety_mode == "NORMAL" and arm.safety_mode == SafetyMode.PROTECTIVE_STOP:
+            arm.unlock_protective_stop()
+        if arm.robot_mode != RobotMode.RUNNING and arm.program is not None:
+            arm.stop_program(f"robot mode {dash.robot_mode}")
+        for name in self.state.updated:
+            arm.input_updated(name)
+        self.state.updated.clear()
+        had_program = arm.program is not None
+        arm.step(dt, self.state.inputs)
+        if had_program and arm.program is None:  # watchdog, stop command
+            self.programs.stop(arm.events[-1][1] if arm.events else "stopped")
+            dash.program_state = "STOPPED"
+        self.state.update(arm.outputs())
+
+    async def _run(self) -> None:
+        start = time.perf_counter()
+        ticks = 0
+        while True:
+            ticks += 1
+            self.step(self.dt)
+            await asyncio.sleep(max(0.0, start + ticks * self.dt - time.perf_counter()))

@@ -1,0 +1,196 @@
+"""The emulator's secondary interface (TCP 30002): it takes URScript programs and records what they ask for.
+
+Not a URScript interpreter. A program is ``def name():`` ... ``end`` (blocks counted, so nested
+``if``/``while`` ... ``end`` do not close it early); a new program replaces the running one, as on the
+controller. :class:`ProgramState` keeps the program's name, its ``rtde_set_watchdog`` and whether it
+servos, so the emulator's RTDE side can enforce the watchdog. The real interface also streams robot
+state packages to the client; this one does not.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import contextlib
+import re
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from types import TracebackType
+
+HOST = "127.0.0.1"
+
+_DEF = re.compile(r"^\s*(?:def|sec)\s+([A-Za-z_]\w*)\s*\(\s*\)\s*:\s*$")
+_OPENS = re.compile(r"^\s*(?:def|sec|thread|if|while|for)\b.*:\s*$")
+_END = re.compile(r"^\s*end\s*$")
+_WATCHDOG = re.compile(
+    r"rtde_set_watchdog\(\s*\"input_int_register_(\d+)\"\s*,\s*([0-9.eE+-]+)\s*(?:,\s*\"(\w+)\"\s*)?\)"
+)
+
+
+@dataclass(frozen=True)
+class ParsedProgram:
+    name: str
+    text: str
+    watchdog_register: int | None = None
+    watchdog_hz: float | None = None
+    watchdog_action: str | None = None
+    uses_servoj: bool = False
+    uses_servol: bool = False
+
+
+def _strip_comment(line: str) -> str:
+    return line.split("#", 1)[0].rstrip()
+
+
+def parse_program(text: str) -> ParsedProgram:
+    """Read a whole ``def name(): ... end`` program; ValueError says what is missing."""
+    lines = [_strip_comment(line) for line in text.splitlines()]
+    code = [line for line in lines if line.strip()]
+    if not code:
+        raise ValueError("empty program: it must start with 'def name():' and end with 'end'")
+    head = _DEF.match(code[0])
+    if head is None:
+        raise ValueError(f"a program must start with 'def name():', got {code[0].strip()!r}")
+    depth = 0
+    for number, line in enumerate(code):
+        if _OPENS.match(line):
+            depth += 1
+        elif _END.match(line):
+            depth -= 1
+            if depth == 0 and number != len(code) - 1:
+                raise ValueError(f"code after the program's closing 'end': {code[number + 1].strip()!r}")
+    if depth != 0:
+        raise ValueError(f"unbalanced blocks: {depth} 'end' missing" if depth > 0 else "too many 'end'")
+    body = "\n".join(lines)
+    watchdog = _WATCHDOG.search(body)
+    return ParsedProgram(
+        name=head.group(1),
+        text=text,
+        watchdog_register=int(watchdog.group(1)) if watchdog else None,
+        watchdog_hz=float(watchdog.group(2)) if watchdog else None,
+        watchdog_action=(watchdog.group(3) or "pause") if watchdog else None,  # "pause" is UR's default
+        uses_servoj=re.search(r"\bservoj\(", body) is not None,
+        uses_servol=re.search(r"\bservol\(", body) is not None,
+    )
+
+
+@dataclass
+class ProgramState:
+    """The program the emulated controller runs, fed line by line from the secondary interface."""
+
+    program: ParsedProgram | None = None
+    running: bool = False
+    received: int = 0
+    errors: list[str] = field(default_factory=list)
+    listeners: list[Callable[[ProgramState], None]] = field(default_factory=list)
+    _pending: list[str] = field(default_factory=list, init=False, repr=False)
+    _depth: int = field(default=0, init=False, repr=False)
+
+    @property
+    def name(self) -> str | None:
+        return self.program.name if self.program else None
+
+    @property
+    def text(self) -> str:
+        return self.program.text if self.program else ""
+
+    @property
+    def watchdog_register(self) -> int | None:
+        return self.program.watchdog_register if self.program else None
+
+    @property
+    def watchdog_hz(self) -> float | None:
+        return self.program.watchdog_hz if self.program else None
+
+    @property
+    def watchdog_action(self) -> str | None:
+        return self.program.watchdog_action if self.program else None
+
+    def feed_line(self, line: str) -> None:
+        """Take one line; the closing ``end`` of a program starts it, replacing the running one."""
+        code = _strip_comment(line)
+        if not self._pending:
+            if not code.strip():
+                return
+            if _DEF.match(code) is None:
+                self.errors.append(f"ignored a line outside a program: {line.strip()!r}")
+                return
+        self._pending.append(line)
+        if _OPENS.match(code):
+            self._depth += 1
+        elif _END.match(code):
+            self._depth -= 1
+            if self._depth == 0:
+                text = "\n".join(self._pending) + "\n"
+                self._pending.clear()
+                self.load(text)
+
+    def load(self, text: str) -> None:
+        try:
+            parsed = parse_program(text)
+        except ValueError as exc:
+            self.errors.append(str(exc))
+            return
+        self.program, self.running = parsed, True
+        self.received += 1
+        self._notify()
+
+    def stop(self, reason: str = "") -> None:
+        """End the running program (its watchdog fired, a protective stop, a dashboard ``stop``)."""
+        if self.running:
+            self.running = False
+            if reason:
+                self.errors.append(f"program {self.name} stopped: {reason}")
+            self._notify()
+
+    def _notify(self) -> None:
+        for listener in list(self.listeners):
+            listener(self)
+
+
+class SecondaryServer:
+    """The secondary interface on 127.0.0.1:``port`` (0 picks a free port)."""
+
+    def __init__(self, state: ProgramState | None = None, *, port: int = 30002) -> None:
+        self.state = state if state is not None else ProgramState()
+        self._requested_port = port
+        self._server: asyncio.Server | None = None
+        self._clients: set[asyncio.StreamWriter] = set()
+
+    @property
+    def port(self) -> int:
+        if self._server is None:
+            raise RuntimeError("the secondary server is not started; call start() first")
+        return int(self._server.sockets[0].getsockname()[1])
+
+    async def start(self) -> None:
+        self._server = await asyncio.start_server(self._serve, HOST, self._requested_port)
+
+    async def close(self) -> None:
+        if self._server is not None:
+            self._server.close()
+            for writer in list(self._clients):
+                writer.close()
+            await self._server.wait_closed()
+            self._server = None
+
+    async def __aenter__(self) -> SecondaryServer:
+        await self.start()
+        return self
+
+    async def __aexit__(
+        self, exc_type: type[BaseException] | None, exc: BaseException | None, tb: TracebackType | None
+    ) -> None:
+        await self.close()
+
+    async def _serve(self, reader: asyncio.StreamReader, writer: asyncio.StreamWriter) -> None:
+        self._clients.add(writer)
+        try:
+            while raw := await reader.readline():
+                self.state.feed_line(raw.decode("utf-8", "replace").rstrip("\r\n"))
+        except (ConnectionError, OSError):
+            pass
+        finally:
+            self._clients.discard(writer)
+            writer.close()
+            with contextlib.suppress(ConnectionError, OSError):
+                await writer.wait_closed()

@@ -1,0 +1,329 @@
+"""Client for a Robotiq 2F-85 through the Robotiq URCap's socket on the UR controller (TCP 63352).
+
+The URCap speaks a tiny text protocol: ``SET VAR n [VAR n ...]\\n`` is answered ``ack`` (no newline)
+and ``GET VAR\\n`` is answered ``VAR n\\n``. ``SET POS`` sets the *requested* position (echoed by
+``PRE``); ``GET POS`` is the *actual* one. The codec functions here are pure and shared with the
+emulator; :class:`RobotiqGripper` is the asyncio glue with a timeout on every request.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import contextlib
+import re
+from collections.abc import Mapping
+from dataclasses import dataclass
+from types import TracebackType
+
+from ahead.errors import RobotError
+
+ROBOTIQ_PORT = 63352
+OPEN_WIDTH_M = 0.085  # 2F-85 stroke: POS 0 is 85 mm open, POS 255 closed
+VARIABLES = ("ACT", "GTO", "ATR", "ARD", "FOR", "SPE", "POS", "STA", "PRE", "OBJ", "FLT")
+STATUS_VARIABLES = ("ACT", "GTO", "STA", "OBJ", "FLT", "POS", "PRE")
+
+#: FLT codes (Robotiq 2F-85 manual, gFLT). 5-9 are minor, 10-15 major (reactivate the gripper).
+FAULTS: dict[int, str] = {
+    5: "action delayed: the (re)activation must finish first",
+    7: "the activation bit must be set before this action",
+    8: "maximum operating temperature exceeded; let the gripper cool down",
+    9: "no communication for at least 1 s",
+    10: "under minimum operating voltage",
+    11: "automatic release in progress",
+    12: "internal fault; contact Robotiq support",
+    13: "activation fault; check nothing blocks the fingers and reactivate",
+    14: "overcurrent triggered",
+    15: "automatic release completed",
+}
+
+_GET_REPLY = re.compile(r"^([A-Z]{3}) (-?\d+|\?)$")
+
+
+class GripperError(RobotError):
+    """The gripper refused a command, reported a fault or did not answer.
+
+    ``code`` is the FLT fault code when the gripper reported one (else ``None``).
+    """
+
+    def __init__(self, message: str, *, code: int | None = None, status: GripperStatus | None = None) -> None:
+        super().__init__(message)
+        self.code = code
+        self.status = status
+
+
+# -- codec ------------------------------------------------------------------------------------------------
+
+
+def _check_var(name: str) -> str:
+    if name not in VARIABLES:
+        raise ValueError(f"unknown gripper variable {name!r}; expected one of {', '.join(VARIABLES)}")
+    return name
+
+
+def encode_set(values: Mapping[str, int]) -> bytes:
+    """``{"POS": 10, "GTO": 1}`` -> ``b"SET POS 10 GTO 1\\n"`` (one atomic request, in the given order)."""
+    if not values:
+        raise ValueError("values must name at least one variable")
+    parts = []
+    for name, value in values.items():
+        if not 0 <= int(value) <= 255:
+            raise ValueError(f"{_check_var(name)} must be 0-255, got {value}")
+        parts.append(f"{_check_var(name)} {int(value)}")
+    return ("SET " + " ".join(parts) + "\n").encode("ascii")
+
+
+def encode_get(name: str) -> bytes:
+    return f"GET {_check_var(name)}\n".encode("ascii")
+
+
+def decode_set_reply(text: str) -> None:
+    if text.strip() != "ack":
+        raise GripperError(f"gripper did not acknowledge a SET (replied {text.strip()!r}); check the URCap")
+
+
+def decode_get_reply(name: str, text: str) -> int:
+    """``"POS 12"`` -> 12; ``"POS ?"`` (the gripper cannot be read now) raises :class:`GripperError`."""
+    match = _GET_REPLY.match(text.strip())
+    if match is None or match.group(1) != name:
+        raise GripperError(f"unexpected reply {text.strip()!r} to GET {name}; check the URCap is running")
+    if match.group(2) == "?":
+        raise GripperError(
+            f"gripper cannot report {name} now (emergency stop or not powered); clear the stop and retry"
+        )
+    return int(match.group(2))
+
+
+@dataclass(frozen=True)
+class Request:
+    """One parsed client line, for servers: ``kind`` is ``"SET"`` or ``"GET"``."""
+
+    kind: str
+    values: tuple[tuple[str, int], ...] = ()
+    name: str = ""
+
+
+def parse_request(line: str) -> Request:
+    """Parse ``SET VAR n ...`` or ``GET VAR``; raise ValueError on anything else."""
+    words = line.split()
+    if len(words) >= 3 and words[0] == "SET" and len(words) % 2 == 1:
+        pairs = []
+        for name, value in zip(words[1::2], words[2::2], strict=True):
+            if not value.lstrip("-").isdigit():
+                raise ValueError(f"SET {name} needs an integer, got {value!r}")
+            pairs.append((_check_var(name), int(value)))
+        return Request("SET", values=tuple(pairs))
+    if len(words) == 2 and words[0] == "GET":
+        return Request("GET", name=_check_var(words[1]))
+    raise ValueError(f"not a gripper request: {line.strip()!r}")
+
+
+def width_to_position(width_m: float) -> int:
+    """Finger opening in metres (0.085 open .. 0 closed) -> POS (0 open .. 255 closed)."""
+    if not 0.0 <= width_m <= OPEN_WIDTH_M:
+        raise ValueError(f"width_m must be within 0-{OPEN_WIDTH_M} m, got {width_m}")
+    return round(255 * (1.0 - width_m / OPEN_WIDTH_M))
+
+
+def position_to_width(position: int) -> float:
+    """POS (0 open .. 255 closed) -> finger opening in metres."""
+    if not 0 <= position <= 255:
+        raise ValueError(f"position must be 0-255, got {position}")
+    return OPEN_WIDTH_M * (1.0 - position / 255)
+
+
+@dataclass(frozen=True)
+class GripperStatus:
+    act: int
+    gto: int
+    sta: int
+    obj: int
+    flt: int
+    pos: int
+    pre: int
+
+    @property
+    def active(self) -> bool:
+        return self.sta == 3
+
+    @property
+    def moving(self) -> bool:
+        return self.gto == 1 and self.obj == 0
+
+    @property
+    def grasp_detected(self) -> bool:
+        """The fingers stopped on something while closing (OBJ 2): an object is held."""
+        return self.obj == 2
+
+    @property
+    def width_m(self) -> float:
+        return position_to_width(min(max(self.pos, 0), 255))
+
+
+def fault_error(code: int, status: GripperStatus | None = None) -> GripperError:
+    what = FAULTS.get(code, "unknown fault")
+    return GripperError(f"gripper fault FLT={code} (0x{code:02X}): {what}", code=code, status=status)
+
+
+# -- asyncio glue -------------------------------------------------------------------------------------------
+
+
+class RobotiqGripper:
+    """An asyncio connection to the URCap socket; one request at a time, each with a timeout."""
+
+    def __init__(self, host: str = "127.0.0.1", port: int = ROBOTIQ_PORT, *, timeout: float = 1.0) -> None:
+        if timeout <= 0:
+            raise ValueError(f"timeout must be > 0 s, got {timeout}")
+        self.host = host
+        self.port = port
+        self.timeout = timeout
+        self._reader: asyncio.StreamReader | None = None
+        self._writer: asyncio.StreamWriter | None = None
+        self._lock = asyncio.Lock()
+
+    async def connect(self) -> None:
+        try:
+            self._reader, self._writer = await asyncio.wait_for(
+                asyncio.open_connection(self.host, self.port), self.timeout
+            )
+        except (OSError, TimeoutError) as exc:
+            raise GripperError(
+                f"cannot reach the Robotiq URCap socket at {self.host}:{self.port} ({exc or 'timed out'}); "
+                "check the URCap is installed and the gripper is enabled in the installation"
+            ) from exc
+
+    async def close(self) -> None:
+        writer, self._reader, self._writer = self._writer, None, None
+        if writer is not None:
+            writer.close()
+            with contextlib.suppress(OSError):
+                await writer.wait_closed()
+
+    async def __aenter__(self) -> RobotiqGripper:
+        await self.connect()
+        return self
+
+    async def __aexit__(
+        self, exc_type: type[BaseException] | None, exc: BaseException | None, tb: TracebackType | None
+    ) -> None:
+        await self.close()
+
+    async def _exchange(self, payload: bytes, *, get: bool) -> str:
+        """Send one request and read its reply: ``ack`` has no terminator, so complete means parseable."""
+        async with self._lock:
+            if self._reader is None or self._writer is None:
+                raise GripperError("gripper is not connected; call connect() first")
+            reader, what = self._reader, payload.decode().strip()
+            buffer = b""
+            try:
+                self._writer.write(payload)
+                await asyncio.wait_for(self._writer.drain(), self.timeout)
+                loop = asyncio.get_running_loop()
+                deadline = loop.time() + self.timeout
+                while True:
+                    chunk = await asyncio.wait_for(reader.read(256), max(deadline - loop.time(), 0.0))
+                    if not chunk:
+                        raise GripperError(f"the URCap closed the connection during {what!r}; reconnect")
+                    buffer += chunk
+                    text = buffer.decode("ascii", "replace")
+                    if (get and text.endswith("\n")) or (not get and text.strip() in ("ack", "?")):
+                        return text
+                    if get and _GET_REPLY.match(text.strip()):
+                        # No newline yet: give a split packet a moment, then take what is there.
+                        try:
+                            more = await asyncio.wait_for(reader.read(256), 0.02)
+                        except TimeoutError:
+                            return text
+                        if not more:
+                            return text
+                        buffer += more
+            except TimeoutError as exc:
+                await self.close()
+                raise GripperError(
+                    f"no gripper reply to {what!r} within {self.timeout} s (got {buffer!r}); "
+                    "the connection was closed, check the URCap and reconnect"
+                ) from exc
+            except OSError as exc:
+                await self.close()
+                raise GripperError(f"gripper connection lost during {what!r} ({exc}); reconnect") from exc
+
+    async def set_vars(self, values: Mapping[str, int]) -> None:
+        decode_set_reply(await self._exchange(encode_set(values), get=False))
+
+    async def get_var(self, name: str) -> int:
+        return decode_get_reply(name, await self._exchange(encode_get(name), get=True))
+
+    async def status(self, *, check: bool = True) -> GripperStatus:
+        """Read ACT, GTO, STA, OBJ, FLT, POS, PRE; a fault (FLT != 0) raises unless ``check`` is False."""
+        values = [await self.get_var(name) for name in STATUS_VARIABLES]
+        status = GripperStatus(*values)
+        if check and status.flt != 0:
+            raise fault_error(status.flt, status)
+        return status
+
+    async def activate(self, *, timeout: float = 5.0, poll_s: float = 0.05) -> GripperStatus:
+        """Activate (SET ACT 1, then wait for STA 3); a no-op when already active without a fault.
+
+        A reset (ACT 0) comes first when the gripper is not active, because activation needs a rising edge.
+        """
+        current = await self.status(check=False)
+        if current.active and current.act == 1 and current.flt == 0:
+            return current
+        await self.set_vars({"ACT": 0})
+        await self.set_vars({"ACT": 1})
+        loop = asyncio.get_running_loop()
+        deadline = loop.time() + timeout
+        while True:
+            current = await self.status(check=False)
+            if current.flt not in (0, 5):
+                raise fault_error(current.flt, current)
+            if current.sta == 3:
+                return current
+            if loop.time() >= deadline:
+                raise GripperError(
+                    f"gripper did not activate within {timeout} s (STA={current.sta}, FLT={current.flt}); "
+                    "check the gripper cable and power, then activate again",
+                    status=current,
+                )
+            await asyncio.sleep(poll_s)
+
+    async def move(
+        self,
+        position: int | None = None,
+        *,
+        width_m: float | None = None,
+        speed: int = 255,
+        force: int = 128,
+        wait: bool = False,
+        timeout: float = 5.0,
+        poll_s: float = 0.02,
+    ) -> GripperStatus:
+        """Go to ``position`` (0-255) or ``width_m``; with ``wait``, return once the fingers stop.
+
+        Returns once the gripper echoes the request in PRE, so the caller knows it was taken.
+        """
+        if width_m is not None and position is None:
+            target = width_to_position(width_m)
+        elif position is not None and width_m is None:
+            target = position
+        else:
+            raise ValueError("give exactly one of position (0-255) or width_m")
+        for name, value in (("position", target), ("speed", speed), ("force", force)):
+            if not 0 <= value <= 255:
+                raise ValueError(f"{name} must be 0-255, got {value}")
+        await self.set_vars({"POS": target, "SPE": speed, "FOR": force, "GTO": 1})
+        loop = asyncio.get_running_loop()
+        deadline = loop.time() + timeout
+        while True:
+            current = await self.status()
+            if not current.active:
+                raise GripperError("gripper is not active; call activate() first", status=current)
+            taken = current.pre == target
+            if taken and (not wait or current.obj != 0):
+                return current
+            if loop.time() >= deadline:
+                doing = "finish moving" if taken else f"take the request (PRE={current.pre})"
+                raise GripperError(
+                    f"gripper did not {doing} to POS {target} within {timeout} s; check for a jam",
+                    status=current,
+                )
+            await asyncio.sleep(poll_s)

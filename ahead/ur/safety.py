@@ -1,0 +1,187 @@
+"""Safety checks for a real UR10e, I/O-free: what must hold before AHEAD starts, and every set-point
+checked against the limits before it is sent.
+
+The controller's own safety system stays in charge (protective stops, joint and TCP limits set on the
+teach pendant); these checks keep AHEAD from ever asking for something it should not, and say why.
+Mode codes are the RTDE ``robot_mode``, ``safety_mode`` and ``runtime_state`` integers.
+"""
+
+from __future__ import annotations
+
+import math
+from collections import deque
+from dataclasses import dataclass
+from enum import IntEnum
+
+import numpy as np
+import numpy.typing as npt
+from pydantic import BaseModel, ConfigDict, Field
+
+from ahead.core.geometry import FloatArray
+from ahead.errors import RobotError
+from ahead.motion import ur10e
+from ahead.motion.kinematics import UR10eKinematics
+from ahead.motion.workspace import Workspace
+
+
+class RobotMode(IntEnum):
+    NO_CONTROLLER = -1
+    DISCONNECTED = 0
+    CONFIRM_SAFETY = 1
+    BOOTING = 2
+    POWER_OFF = 3
+    POWER_ON = 4
+    IDLE = 5
+    BACKDRIVE = 6
+    RUNNING = 7
+    UPDATING_FIRMWARE = 8
+
+
+class SafetyMode(IntEnum):
+    NORMAL = 1
+    REDUCED = 2
+    PROTECTIVE_STOP = 3
+    RECOVERY = 4
+    SAFEGUARD_STOP = 5
+    SYSTEM_EMERGENCY_STOP = 6
+    ROBOT_EMERGENCY_STOP = 7
+    VIOLATION = 8
+    FAULT = 9
+    VALIDATE_JOINT_ID = 10
+    UNDEFINED_SAFETY_MODE = 11
+    AUTOMATIC_MODE_SAFEGUARD_STOP = 12
+    SYSTEM_THREE_POSITION_ENABLING_STOP = 13
+
+
+_FIX = {
+    RobotMode.POWER_OFF: "power the arm on (pendant, or `power on` on the dashboard)",
+    RobotMode.IDLE: "release the brakes (pendant, or `brake release` on the dashboard)",
+    RobotMode.POWER_ON: "wait for the arm to finish powering on, then release the brakes",
+    RobotMode.BOOTING: "wait for the controller to finish booting",
+    RobotMode.CONFIRM_SAFETY: "confirm the safety configuration on the pendant",
+}
+
+
+class SafetyError(RobotError):
+    """A check failed: nothing was sent; the message says what to do."""
+
+
+def _name(enum: type[IntEnum], value: int) -> str:
+    try:
+        return enum(value).name
+    except ValueError:
+        return f"unknown ({value})"
+
+
+def preflight(robot_mode: int, safety_mode: int, remote_control: bool) -> list[str]:
+    """Why AHEAD may not start on this arm (empty: it may): powered and running, safety NORMAL, and the
+    pendant in remote control."""
+    problems = []
+    if robot_mode != RobotMode.RUNNING:
+        fix = _FIX.get(robot_mode, "")  # type: ignore[call-overload]  # IntEnum keys match plain ints
+        problems.append(
+            f"robot mode is {_name(RobotMode, robot_mode)}, not RUNNING" + (f": {fix}" if fix else "")
+        )
+    if safety_mode != SafetyMode.NORMAL:
+        what = _name(SafetyMode, safety_mode)
+        if safety_mode == SafetyMode.PROTECTIVE_STOP:
+            hint = "clear the cause, then unlock the protective stop on the pendant (or `ahead robot unlock`)"
+        elif safety_mode in (SafetyMode.SYSTEM_EMERGENCY_STOP, SafetyMode.ROBOT_EMERGENCY_STOP):
+            hint = "release the emergency stop and reset it on the pendant"
+        else:
+            hint = "bring the arm back to NORMAL safety on the pendant"
+        problems.append(f"safety mode is {what}, not NORMAL: {hint}")
+    if not remote_control:
+        problems.append("the pendant is in local control: switch it to remote control (e-series needs it)")
+    return problems
+
+
+class SafetyLimits(BaseModel):
+    """What AHEAD itself will never command, whatever the pendant allows."""
+
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+    workspace: Workspace = Field(default_factory=Workspace)
+    tcp_speed: float = Field(default=1.0, gt=0, description="TCP speed limit, m/s")
+    tcp_acceleration: float = Field(default=5.0, gt=0, description="TCP acceleration limit, m/s^2")
+    joint_speed_scale: float = Field(
+        default=1.0, gt=0, le=1.0, description="fraction of the UR10e's joint speed limits allowed"
+    )
+    tolerance: float = Field(default=0.02, ge=0, description="relative slack on speed limits (sampling)")
+
+
+@dataclass
+class SetpointGuard:
+    """Checks each joint set-point before it is sent: joint limits, joint speeds, the TCP inside the
+    workspace and under its speed and acceleration limits. A failing set-point raises ``SafetyError``
+    and is never sent; the caller holds the arm."""
+
+    limits: SafetyLimits
+    dt: float
+    kinematics: UR10eKinematics
+
+    def __post_init__(self) -> None:
+        self._q: FloatArray | None = None
+        self._tcp: FloatArray | None = None
+        self._v: FloatArray | None = None
+        # TCP speed and acceleration are estimated over ~10 ms: per-tick differences of IK solutions
+        # carry the solver's tolerance (1e-5 m / 2 ms is already 2.5 m/s^2 of noise).
+        self._span = max(1, round(0.01 / self.dt))
+        self._tcps: deque[FloatArray] = deque(maxlen=2 * self._span + 1)
+        self._lower = np.array([lo for lo, _ in ur10e.JOINT_LIMITS_RAD])
+        self._upper = np.array([hi for _, hi in ur10e.JOINT_LIMITS_RAD])
+        self._speed = np.array(ur10e.JOINT_SPEED_LIMITS) * self.limits.joint_speed_scale
+
+    def reset(self, q_measured: npt.ArrayLike) -> None:
+        """Start from where the arm is (after a connection, a stop or a hold)."""
+        self._q = np.asarray(q_measured, dtype=np.float64).reshape(6).copy()
+        self._tcp = self.kinematics.fk(self._q)[0]
+        self._v = np.zeros(3)
+        self._tcps.clear()
+        self._tcps.extend([self._tcp] * self._tcps.maxlen)  # type: ignore[operator]  # at rest
+
+    def check(self, q: npt.ArrayLike) -> FloatArray:
+        q = np.asarray(q, dtype=np.float64).reshape(6)
+        if self._q is None or self._tcp is None or self._v is None:
+            raise SafetyError("set-point guard not started: reset() it with the measured joints first")
+        if not np.all(np.isfinite(q)):
+            raise SafetyError(f"set-point {q.tolist()} is not finite")
+        bad = np.flatnonzero((q < self._lower) | (q > self._upper))
+        if bad.size:
+            j = int(bad[0])
+            raise SafetyError(
+                f"joint {ur10e.JOINT_NAMES[j]} set-point {math.degrees(q[j]):.1f} deg is outside its limits "
+                f"[{math.degrees(self._lower[j]):.0f}, {math.degrees(self._upper[j]):.0f}] deg"
+            )
+        slack = 1.0 + self.limits.tolerance
+        speed = np.abs(q - self._q) / self.dt
+        over = np.flatnonzero(speed > self._speed * slack)
+        if over.size:
+            j = int(over[0])
+            raise SafetyError(
+                f"joint {ur10e.JOINT_NAMES[j]} would move at {math.degrees(speed[j]):.0f} deg/s, over its "
+                f"{math.degrees(self._speed[j]):.0f} deg/s limit"
+            )
+        tcp = self.kinematics.fk(q)[0]
+        inside, moved = self.limits.workspace.clamp(tcp)
+        if moved and float(np.linalg.norm(inside - tcp)) > 1e-6:
+            reason = self.limits.workspace.reason(tcp) or "outside the workspace"
+            raise SafetyError(f"TCP {np.round(tcp, 3).tolist()} m: {reason}")
+        tcps = [*self._tcps, tcp][1:]
+        n, window = self._span, self._span * self.dt
+        v = (tcps[-1] - tcps[-1 - n]) / window
+        if float(np.linalg.norm(v)) > self.limits.tcp_speed * slack:
+            raise SafetyError(
+                f"TCP would move at {np.linalg.norm(v):.2f} m/s, "
+                f"over the {self.limits.tcp_speed:.2f} m/s limit"
+            )
+        v_before = (tcps[-1 - n] - tcps[-1 - 2 * n]) / window
+        a = float(np.linalg.norm(v - v_before)) / window
+        if a > self.limits.tcp_acceleration * slack:
+            raise SafetyError(
+                f"TCP would accelerate at {a:.1f} m/s^2, "
+                f"over the {self.limits.tcp_acceleration:.1f} m/s^2 limit"
+            )
+        self._q, self._tcp, self._v = q.copy(), tcp, v
+        self._tcps.append(tcp)
+        return q

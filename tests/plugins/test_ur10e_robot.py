@@ -1,0 +1,102 @@
+"""The `ur10e` robot plugin against the controller emulator: a pick and place driven by the simulated
+operator over a real socket, the preflight refusal, and a protective stop that holds the arm."""
+
+from __future__ import annotations
+
+import asyncio
+from typing import Any
+
+import numpy as np
+import pytest
+
+from ahead.config import load_config
+from ahead.errors import RobotError
+from ahead.motion.goals import HoverGoal
+from ahead.pipeline.items import GoalOut
+from ahead.server import Service
+from ahead.study.run import TwinOperator
+from ahead.synth.participants import participant
+from ahead.synth.scenes import study_layout
+from ahead.ur.emulator.controller import EmulatedController, EmulatorPorts
+
+
+def _config(ur: EmulatedController, intent: str = "nearest", **extra: Any) -> Any:
+    robot = {
+        "type": "ur10e",
+        "host": "127.0.0.1",
+        "rtde_port": ur.rtde.port,
+        "secondary_port": ur.secondary.port,
+        "dashboard_port": ur.dashboard.port,
+        "gripper_port": ur.gripper.port,
+        **extra,
+    }
+    return load_config(
+        None, {"server.port": 0, "recording.enabled": False, "intent": {"type": intent}, "robot": robot}
+    )
+
+
+async def test_pick_and_place_against_the_emulator() -> None:
+    async with EmulatedController(EmulatorPorts.ephemeral()) as ur:
+        ur.gripper.model.object_width_m = 0.05  # the emulator has no physics: the fingers stop at 50 mm
+        scene = study_layout()
+        # Dwell: after the place the arm stays where it retreated to (Nearest would move on at once).
+        async with Service(_config(ur, "dwell"), scene=scene) as service:
+            op = TwinOperator(service.url, participant("random:3"), "dwell", seed=3, speed=1.0)
+            [trial] = await op.run(scene, [("obj_2", "slot_2")], "dwell")
+            robot: Any = service.robot
+            kinds = [(kind, ident) for _, kind, ident in robot.log]
+            tcp = ur.arm.kinematics.fk(ur.arm.q)[0]
+        await asyncio.sleep(0.05)  # a few emulator periods after the driver's stop command
+        assert ur.arm.program is None  # the driver ended its program when the service stopped
+    assert ("grasped", "obj_2") in kinds and ("placed", "slot_2") in kinds
+    assert trial.grasped and trial.placed_at is not None
+    # the emulated arm ended where the place retreats to: above slot_2
+    slot = service.robot_scene.slot("slot_2")
+    assert np.linalg.norm(tcp[:2] - slot.centre[:2]) < 0.05
+
+
+async def test_the_driver_refuses_an_arm_in_protective_stop() -> None:
+    async with EmulatedController(EmulatorPorts.ephemeral()) as ur:
+        ur.protective_stop()
+        await asyncio.sleep(0.01)
+        with pytest.raises(RobotError, match="PROTECTIVE_STOP"):
+            async with Service(_config(ur), scene=study_layout()):
+                pass
+
+
+async def test_a_protective_stop_mid_motion_holds_until_a_fresh_goal() -> None:
+    async with (
+        EmulatedController(EmulatorPorts.ephemeral()) as ur,
+        Service(_config(ur, reconnect_s=[0.1, 0.2]), scene=study_layout()) as service,
+    ):
+        robot: Any = service.robot
+        await robot.handle(GoalOut(HoverGoal(np.array([0.8, -0.3, 0.05])), 0.0, 0))
+        await asyncio.sleep(0.3)
+        ur.protective_stop()
+        await asyncio.sleep(0.3)
+        held = ur.arm.q.copy()
+        assert robot.status in ("protective_stop", "disconnected")
+        ur.dashboard_state.safety_mode = "NORMAL"  # cleared on the pendant
+        await asyncio.sleep(1.0)  # the driver reconnects and re-uploads its program...
+        assert ur.arm.program is not None
+        assert np.allclose(ur.arm.q, held, atol=1e-6)  # ...but the arm waits for a fresh goal
+
+
+async def test_a_lost_connection_is_re_established_and_the_arm_waits_for_a_fresh_goal() -> None:
+    async with (
+        EmulatedController(EmulatorPorts.ephemeral()) as ur,
+        Service(_config(ur, reconnect_s=[0.1, 0.2]), scene=study_layout()) as service,
+    ):
+        robot: Any = service.robot
+        await robot.handle(GoalOut(HoverGoal(np.array([0.8, -0.3, 0.05])), 0.0, 0))
+        await asyncio.sleep(0.3)
+        await ur.rtde.disconnect_clients()  # a pulled cable
+        await asyncio.sleep(1.0)
+        assert any("watchdog" in what for _, what in ur.arm.events)  # the controller stopped the program
+        assert ur.arm.program is not None and robot.status == "idle"  # reconnected, program re-uploaded
+        held = ur.arm.q.copy()
+        await asyncio.sleep(0.3)
+        assert np.allclose(ur.arm.q, held, atol=1e-6)  # no motion without a fresh goal
+        await robot.handle(GoalOut(HoverGoal(np.array([0.8, -0.3, 0.05])), 0.0, 0))
+        await asyncio.sleep(0.5)
+        assert not np.allclose(ur.arm.q, held, atol=1e-3)  # and a fresh goal moves it again

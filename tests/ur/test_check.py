@@ -1,0 +1,69 @@
+"""`ahead robot check` against the emulator: a report, and a refusal that says what to fix."""
+
+from __future__ import annotations
+
+import asyncio
+import re
+import signal
+import subprocess
+import sys
+
+import pytest
+
+from ahead.cli import main
+from ahead.ur.check import CheckPorts, robot_check
+from ahead.ur.emulator.controller import EmulatedController, EmulatorPorts
+
+
+async def test_check_reports_and_approves_a_ready_arm(capsys: pytest.CaptureFixture[str]) -> None:
+    async with EmulatedController(EmulatorPorts.ephemeral()) as ur:
+        ports = CheckPorts(ur.rtde.port, ur.dashboard.port, ur.gripper.port)
+        assert await robot_check("127.0.0.1", ports) == 0
+        assert ur.arm.program is None and ur.programs.received == 0  # nothing was uploaded or moved
+    out = capsys.readouterr().out
+    assert "controller 5.15.0.0" in out and "robot mode RUNNING" in out and "AHEAD can run" in out
+
+
+async def test_check_refuses_a_stopped_local_arm(capsys: pytest.CaptureFixture[str]) -> None:
+    async with EmulatedController(EmulatorPorts.ephemeral()) as ur:
+        ur.protective_stop()
+        ur.dashboard_state.set_remote(False)
+        await asyncio.sleep(0.02)  # one emulator period: RTDE reports the stop
+        ports = CheckPorts(ur.rtde.port, ur.dashboard.port, ur.gripper.port)
+        assert await robot_check("127.0.0.1", ports) == 1
+    out = capsys.readouterr().out
+    assert "AHEAD cannot run yet" in out
+    assert "PROTECTIVE_STOP" in out and "remote control" in out
+
+
+def test_the_emulate_and_check_commands(capsys: pytest.CaptureFixture[str]) -> None:
+    """`ahead emulate ur10e` in a subprocess, `ahead robot check` against it, then SIGINT."""
+    cmd = [sys.executable, "-m", "ahead", "emulate", "ur10e"]
+    ports = ["--rtde-port", "0", "--secondary-port", "0", "--dashboard-port", "0", "--gripper-port", "0"]
+    proc = subprocess.Popen([*cmd, *ports], stdout=subprocess.PIPE, text=True)
+    try:
+        assert proc.stdout is not None
+        line = proc.stdout.readline()
+        found = dict(re.findall(r"(RTDE|dashboard|gripper) (\d+)", line))
+        assert set(found) == {"RTDE", "dashboard", "gripper"}, line
+        code = main(
+            [
+                "robot",
+                "check",
+                "--host",
+                "127.0.0.1",
+                "--rtde-port",
+                found["RTDE"],
+                "--dashboard-port",
+                found["dashboard"],
+                "--gripper-port",
+                found["gripper"],
+            ]
+        )
+        assert code == 0 and "AHEAD can run" in capsys.readouterr().out
+    finally:
+        proc.send_signal(signal.SIGINT)
+        code = proc.wait(timeout=10)
+        if proc.stdout is not None:
+            proc.stdout.close()
+    assert code == 0

@@ -1,0 +1,93 @@
+"""The emulator's arm: servo set-points, speed limits, the watchdog, protective stops."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from ahead.motion import ur10e
+from ahead.motion.kinematics import UR10eKinematics
+from ahead.ur.emulator.arm import EmulatedArm, RuntimeState, ServoProgram, rotation_vector
+from ahead.ur.safety import SafetyMode
+
+# As ahead.ur.urscript.servo_program lays it out by default: one int register is command and watchdog.
+PROGRAM = ServoProgram("ahead_servo", setpoint_register=24, command_register=24, watchdog_register=24)
+DT = 0.002
+
+
+def registers(q: np.ndarray, command: int) -> dict[str, object]:
+    regs: dict[str, object] = {f"input_double_register_{24 + k}": float(v) for k, v in enumerate(q)}
+    return regs | {"input_int_register_24": command}
+
+
+def tick(arm: EmulatedArm, goal: np.ndarray, command: int = 1, *, fed: bool = True) -> None:
+    if fed:  # the client's input package arrived this period
+        arm.input_updated("input_int_register_24")
+    arm.step(DT, registers(goal, command))
+
+
+def test_the_arm_follows_set_points_within_its_speed_limits() -> None:
+    arm = EmulatedArm()
+    assert arm.play(PROGRAM) and arm.runtime_state == RuntimeState.PLAYING
+    goal = ur10e.HOME_Q + np.array([0.5, 0.0, 0.0, 0.0, 0.0, 1.0])
+    speeds = []
+    for _ in range(1000):  # 2 s, an input package every tick
+        tick(arm, goal)
+        speeds.append(np.abs(arm.qd))
+    assert np.allclose(arm.q, goal, atol=1e-9)
+    assert np.all(np.max(speeds, axis=0) <= np.array(ur10e.JOINT_SPEED_LIMITS) + 1e-9)
+    # the base needed 0.5 rad at 120 deg/s: ~0.24 s, so it was speed-limited at the start
+    assert np.max(speeds, axis=0)[0] == math.radians(120)
+
+
+def test_the_watchdog_stops_the_program_and_the_arm() -> None:
+    arm = EmulatedArm()
+    arm.play(PROGRAM)
+    goal = ur10e.HOME_Q + np.array([1.0, 0, 0, 0, 0, 0])
+    for _ in range(50):
+        tick(arm, goal)
+    for _ in range(45):  # the client stalls for 0.09 s: still within the 0.1 s watchdog
+        tick(arm, goal, fed=False)
+    assert arm.program is not None
+    for _ in range(10):  # 0.11 s: the watchdog stops the program
+        tick(arm, goal, fed=False)
+    assert arm.program is None and arm.runtime_state == RuntimeState.STOPPED
+    assert any("watchdog" in what for _, what in arm.events)
+    for _ in range(500):  # the client is back, but the program is gone: the arm comes to rest
+        tick(arm, goal)
+    assert np.allclose(arm.qd, 0.0) and arm.q[0] < goal[0] - 0.2  # came to rest, never reached the goal
+
+
+def test_a_protective_stop_halts_and_needs_an_unlock_and_a_new_program() -> None:
+    arm = EmulatedArm()
+    arm.play(PROGRAM)
+    goal = ur10e.HOME_Q + np.array([0.0, 0.3, 0, 0, 0, 0])
+    for _ in range(20):
+        tick(arm, goal)
+    arm.protective_stop()
+    held = arm.q.copy()
+    for _ in range(180):
+        tick(arm, goal)
+    assert np.array_equal(arm.q, held) and arm.safety_mode == SafetyMode.PROTECTIVE_STOP
+    assert not arm.play(PROGRAM)  # refused while stopped
+    assert arm.unlock_protective_stop() and arm.safety_mode == SafetyMode.NORMAL
+    for _ in range(100):  # unlocked, but no program: nothing moves without a fresh command
+        tick(arm, goal)
+    assert np.allclose(arm.q, held)
+    assert arm.play(PROGRAM)
+
+
+def test_outputs_report_the_tcp_as_a_ur_pose() -> None:
+    arm = EmulatedArm()
+    out = arm.outputs()
+    pos, rot = UR10eKinematics().fk(ur10e.HOME_Q)
+    assert np.allclose(out["actual_TCP_pose"][:3], pos)  # type: ignore[index]
+    rv = np.array(out["actual_TCP_pose"][3:])  # type: ignore[index]
+    angle = float(np.linalg.norm(rv))
+    axis = rv / angle
+    k = np.array([[0, -axis[2], axis[1]], [axis[2], 0, -axis[0]], [-axis[1], axis[0], 0]])
+    rebuilt = np.eye(3) + math.sin(angle) * k + (1 - math.cos(angle)) * k @ k  # Rodrigues
+    assert np.allclose(rebuilt, rot, atol=1e-9)
+    assert np.allclose(rotation_vector(np.eye(3)), 0.0)
+    assert out["robot_mode"] == 7 and out["safety_mode"] == 1

@@ -1,0 +1,127 @@
+"""The uploaded servo program's text, and what the emulator's secondary interface reads from it."""
+
+from __future__ import annotations
+
+import asyncio
+import re
+
+import pytest
+
+from ahead.errors import RobotError
+from ahead.ur.emulator.secondary import ProgramState, SecondaryServer, parse_program
+from ahead.ur.urscript import servo_program, upload_program
+
+
+def _code(text: str) -> list[str]:
+    return [line.split("#", 1)[0].rstrip() for line in text.splitlines() if line.split("#", 1)[0].strip()]
+
+
+def test_program_shape_and_registers() -> None:
+    text = servo_program()
+    code = _code(text)
+    assert code[0] == "def ahead_servo():" and code[-1] == "end" and text.endswith("end\n")
+    opens = sum(bool(re.match(r"\s*(def|if|while|for|thread)\b.*:$", line)) for line in code)
+    assert opens == sum(line.strip() == "end" for line in code)
+    watchdog = next(i for i, line in enumerate(code) if "rtde_set_watchdog" in line)
+    loop = next(i for i, line in enumerate(code) if line.strip() == "while True:")
+    assert watchdog < loop, "the watchdog must be armed before the servo loop"
+    assert 'rtde_set_watchdog("input_int_register_24", 10.0, "stop")' in text
+    assert [int(n) for n in re.findall(r"read_input_float_register\((\d+)\)", text)] == list(range(24, 30))
+    assert "read_input_integer_register(24)" in text
+    assert "servoj(target, 0, 0, 0.002, 0.1, 300.0)" in text
+    assert "write_output_integer_register(24, beat)" in text
+    assert "stopj(" in text.split("while True:")[1]  # the exit path stops the arm
+
+
+def test_program_options() -> None:
+    text = servo_program(
+        setpoint_register=30,
+        watchdog_register=40,
+        command_register=41,
+        heartbeat_register=44,
+        watchdog_hz=25,
+        mode="servol",
+        gain=500,
+        lookahead=0.05,
+        dt=0.004,
+        name="teleop",
+    )
+    assert text.startswith("def teleop():")
+    assert 'rtde_set_watchdog("input_int_register_40", 25.0, "stop")' in text
+    assert "read_input_integer_register(41)" in text
+    assert "p[read_input_float_register(30)" in text and "read_input_float_register(35)]" in text
+    assert "servol(target, 0, 0, 0.004, 0.05, 500.0)" in text
+    assert "get_actual_tcp_pose()" in text and "servoj(" not in text
+
+
+@pytest.mark.parametrize(
+    ("kwargs", "argument"),
+    [
+        ({"setpoint_register": 23}, "setpoint_register"),
+        ({"setpoint_register": 43}, "setpoint_register"),  # 43..48 runs past 47
+        ({"watchdog_register": 48}, "watchdog_register"),
+        ({"command_register": 0}, "command_register"),
+        ({"heartbeat_register": 47}, "heartbeat_register"),
+        ({"watchdog_register": 24.0}, "watchdog_register"),
+        ({"watchdog_hz": 0}, "watchdog_hz"),
+        ({"watchdog_hz": float("nan")}, "watchdog_hz"),
+        ({"gain": 50}, "gain"),
+        ({"lookahead": 0.5}, "lookahead"),
+        ({"dt": 0.001}, "dt"),
+        ({"mode": "movel"}, "mode"),
+        ({"name": "1bad name"}, "name"),
+    ],
+)
+def test_bad_arguments_are_named(kwargs: dict[str, object], argument: str) -> None:
+    with pytest.raises(ValueError, match=argument):
+        servo_program(**kwargs)  # type: ignore[arg-type]
+
+
+def test_secondary_parser_reads_the_program() -> None:
+    parsed = parse_program(servo_program(watchdog_register=26, watchdog_hz=20.0))
+    assert parsed.name == "ahead_servo"
+    assert (parsed.watchdog_register, parsed.watchdog_hz, parsed.watchdog_action) == (26, 20.0, "stop")
+    assert parsed.uses_servoj and not parsed.uses_servol
+
+
+def test_secondary_parser_defaults_and_errors() -> None:
+    parsed = parse_program('def p():\n  rtde_set_watchdog("input_int_register_30", 5)\nend\n')
+    assert parsed.watchdog_action == "pause"  # URScript's default action
+    assert parse_program("def q():\n  sync()\nend").watchdog_register is None
+    with pytest.raises(ValueError, match="def name"):
+        parse_program("movej([0,0,0,0,0,0])\n")
+    with pytest.raises(ValueError, match="unbalanced"):
+        parse_program("def p():\n  while True:\n    sync()\nend\n")
+
+
+def test_program_state_streams_and_replaces() -> None:
+    state = ProgramState()
+    seen: list[str | None] = []
+    state.listeners.append(lambda s: seen.append(s.name if s.running else None))
+    for line in servo_program().splitlines():
+        state.feed_line(line)
+    assert state.running and state.name == "ahead_servo" and state.watchdog_register == 24
+    for line in ("def other():", "  if True:", "    sync()", "  end", "end"):
+        state.feed_line(line)
+    assert state.name == "other" and state.watchdog_register is None and state.received == 2
+    state.stop("watchdog")
+    assert not state.running and seen == ["ahead_servo", "other", None]
+
+
+async def test_upload_to_emulated_secondary_interface() -> None:
+    async with SecondaryServer(port=0) as server:
+        await upload_program(servo_program(watchdog_hz=12.5), port=server.port)
+        for _ in range(100):
+            if server.state.running:
+                break
+            await asyncio.sleep(0.01)
+        assert server.state.name == "ahead_servo"
+        assert server.state.watchdog_hz == 12.5
+        assert server.state.text == servo_program(watchdog_hz=12.5)
+
+
+async def test_upload_to_nothing_says_what_to_check() -> None:
+    async with SecondaryServer(port=0) as server:
+        port = server.port
+    with pytest.raises(RobotError, match="secondary interface"):
+        await upload_program(servo_program(), port=port, timeout=0.5)
