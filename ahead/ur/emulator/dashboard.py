@@ -13,11 +13,9 @@ import contextlib
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
-from types import TracebackType
 
 from ahead.ur.dashboard import NOT_REMOTE, WELCOME
-
-HOST = "127.0.0.1"
+from ahead.ur.emulator.tcp import TcpServer
 
 #: Seconds after a protective stop before the controller lets it be unlocked.
 UNLOCK_DELAY_S = 5.0
@@ -175,40 +173,14 @@ class DashboardState:
         return f"could not understand: '{cmd}'"
 
 
-class DashboardServer:
+class DashboardServer(TcpServer):
     """The dashboard on 127.0.0.1:``port`` (0 picks a free port; read :attr:`port` after :meth:`start`)."""
 
+    what = "dashboard"
+
     def __init__(self, state: DashboardState | None = None, *, port: int = 29999) -> None:
+        super().__init__(port)
         self.state = state if state is not None else DashboardState()
-        self._requested_port = port
-        self._server: asyncio.Server | None = None
-        self._clients: set[asyncio.StreamWriter] = set()
-
-    @property
-    def port(self) -> int:
-        if self._server is None:
-            raise RuntimeError("the dashboard server is not started; call start() first")
-        return int(self._server.sockets[0].getsockname()[1])
-
-    async def start(self) -> None:
-        self._server = await asyncio.start_server(self._serve, HOST, self._requested_port)
-
-    async def close(self) -> None:
-        if self._server is not None:
-            self._server.close()
-            for writer in list(self._clients):
-                writer.close()
-            await self._server.wait_closed()
-            self._server = None
-
-    async def __aenter__(self) -> DashboardServer:
-        await self.start()
-        return self
-
-    async def __aexit__(
-        self, exc_type: type[BaseException] | None, exc: BaseException | None, tb: TracebackType | None
-    ) -> None:
-        await self.close()
 
     async def _serve(self, reader: asyncio.StreamReader, writer: asyncio.StreamWriter) -> None:
         self._clients.add(writer)

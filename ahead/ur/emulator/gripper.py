@@ -10,11 +10,10 @@ from __future__ import annotations
 import asyncio
 import contextlib
 from dataclasses import dataclass
-from types import TracebackType
 
+from ahead.ur.emulator.tcp import TcpServer
 from ahead.ur.robotiq import OPEN_WIDTH_M, parse_request, width_to_position
 
-HOST = "127.0.0.1"
 ACTIVATION_S = 0.5
 # 2F-85 finger speed is 20-150 mm/s over SPE 0-255; POS has 255 counts over 85 mm.
 MIN_SPEED_M_S = 0.020
@@ -138,8 +137,10 @@ class GripperModel:
         return "ack"
 
 
-class GripperServer:
+class GripperServer(TcpServer):
     """The URCap socket on 127.0.0.1:``port``; with ``realtime``, a task steps the model at ``rate_hz``."""
+
+    what = "gripper"
 
     def __init__(
         self,
@@ -150,23 +151,15 @@ class GripperServer:
         rate_hz: float = 100.0,
         time_scale: float = 1.0,
     ) -> None:
+        super().__init__(port)
         self.model = model if model is not None else GripperModel()
-        self._requested_port = port
         self.realtime = realtime
         self.rate_hz = rate_hz
         self.time_scale = time_scale
-        self._server: asyncio.Server | None = None
         self._ticker: asyncio.Task[None] | None = None
-        self._clients: set[asyncio.StreamWriter] = set()
-
-    @property
-    def port(self) -> int:
-        if self._server is None:
-            raise RuntimeError("the gripper server is not started; call start() first")
-        return int(self._server.sockets[0].getsockname()[1])
 
     async def start(self) -> None:
-        self._server = await asyncio.start_server(self._serve, HOST, self._requested_port)
+        await super().start()
         if self.realtime:
             self._ticker = asyncio.create_task(self._tick())
 
@@ -176,21 +169,7 @@ class GripperServer:
             with contextlib.suppress(asyncio.CancelledError):
                 await self._ticker
             self._ticker = None
-        if self._server is not None:
-            self._server.close()
-            for writer in list(self._clients):
-                writer.close()
-            await self._server.wait_closed()
-            self._server = None
-
-    async def __aenter__(self) -> GripperServer:
-        await self.start()
-        return self
-
-    async def __aexit__(
-        self, exc_type: type[BaseException] | None, exc: BaseException | None, tb: TracebackType | None
-    ) -> None:
-        await self.close()
+        await super().close()
 
     async def _tick(self) -> None:
         loop = asyncio.get_running_loop()

@@ -14,9 +14,8 @@ import contextlib
 import re
 from collections.abc import Callable
 from dataclasses import dataclass, field
-from types import TracebackType
 
-HOST = "127.0.0.1"
+from ahead.ur.emulator.tcp import TcpServer
 
 _DEF = re.compile(r"^\s*(?:def|sec)\s+([A-Za-z_]\w*)\s*\(\s*\)\s*:\s*$")
 _OPENS = re.compile(r"^\s*(?:def|sec|thread|if|while|for)\b.*:\s*$")
@@ -147,40 +146,14 @@ class ProgramState:
             listener(self)
 
 
-class SecondaryServer:
+class SecondaryServer(TcpServer):
     """The secondary interface on 127.0.0.1:``port`` (0 picks a free port)."""
 
+    what = "secondary"
+
     def __init__(self, state: ProgramState | None = None, *, port: int = 30002) -> None:
+        super().__init__(port)
         self.state = state if state is not None else ProgramState()
-        self._requested_port = port
-        self._server: asyncio.Server | None = None
-        self._clients: set[asyncio.StreamWriter] = set()
-
-    @property
-    def port(self) -> int:
-        if self._server is None:
-            raise RuntimeError("the secondary server is not started; call start() first")
-        return int(self._server.sockets[0].getsockname()[1])
-
-    async def start(self) -> None:
-        self._server = await asyncio.start_server(self._serve, HOST, self._requested_port)
-
-    async def close(self) -> None:
-        if self._server is not None:
-            self._server.close()
-            for writer in list(self._clients):
-                writer.close()
-            await self._server.wait_closed()
-            self._server = None
-
-    async def __aenter__(self) -> SecondaryServer:
-        await self.start()
-        return self
-
-    async def __aexit__(
-        self, exc_type: type[BaseException] | None, exc: BaseException | None, tb: TracebackType | None
-    ) -> None:
-        await self.close()
 
     async def _serve(self, reader: asyncio.StreamReader, writer: asyncio.StreamWriter) -> None:
         self._clients.add(writer)
