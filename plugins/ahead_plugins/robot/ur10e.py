@@ -121,11 +121,13 @@ class UR10eRobot(RobotPlugin):
 
     async def stop(self) -> None:
         self._stopping = True
-        for task in (self._task, self._gripper_task):
-            if task is not None:
-                task.cancel()
-                with contextlib.suppress(asyncio.CancelledError):
-                    await task
+        tasks = [t for t in (self._task, self._gripper_task) if t is not None]
+        for task in tasks:
+            task.cancel()
+        if tasks:
+            # Bounded: on Python 3.11 asyncio.wait_for (inside the gripper client) can swallow a
+            # cancellation; the loops also end on their own once they see _stopping.
+            await asyncio.wait(tasks, timeout=2.0)
         self._task = self._gripper_task = None
         with contextlib.suppress(Exception):
             await self.rtde.send(self.setpoints, self._registers(None, command=2))  # end the program
@@ -258,7 +260,7 @@ class UR10eRobot(RobotPlugin):
 
     async def _gripper_loop(self) -> None:
         sent: float | None = None
-        while True:
+        while not self._stopping:
             with contextlib.suppress(RobotError):
                 cmd = self._gripper_cmd
                 if cmd is not None and cmd != sent:
