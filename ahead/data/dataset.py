@@ -65,6 +65,8 @@ class _Job:
     trials: int
     trial_seed: int
     rate_hz: float
+    mix: str = "paper"
+    overrides: tuple[tuple[str, Any], ...] = ()
 
 
 def generate_dataset(
@@ -77,20 +79,43 @@ def generate_dataset(
     rate_hz: float = 60.0,
     workers: int | None = None,
     progress: bool = True,
+    mix: str = "paper",
+    overrides: dict[str, Any] | None = None,
 ) -> dict[str, Any]:
     """Synthetic operators x generated scenes x cued trials, written as episodes plus a manifest.
 
-    Every participant sees the same ``scenes`` scenes (scene k is drawn from ``seed`` and k); the
-    cued object and slot of each trial are drawn without replacement within a scene, per participant.
+    ``mix="paper"``: every participant sees the same ``scenes`` scenes (scene k is drawn from ``seed``
+    and k) at ``rate_hz`` with the paper's layout. ``mix="broad"``: every (participant, scene) draws its
+    own conditions (:func:`ahead.synth.conditions.draw_conditions`: rate, rigid hand, drop bursts,
+    layout) and its own scene. ``overrides`` fixes some of the conditions (e.g. ``{"layout": "box"}``).
+    The cued object and slot of each trial are drawn without replacement within a scene, per participant.
     """
+    from ahead.synth.conditions import Conditions
     from ahead.synth.participants import participant as get_participant
 
     out = Path(out)
     if (out / MANIFEST).exists():
         raise DatasetError(f"{out} already holds a dataset; choose another --out or delete it")
+    if mix not in ("paper", "broad"):
+        raise DatasetError(f"mix must be 'paper' or 'broad', got {mix!r}")
+    fixed = dict(overrides or {})
+    try:  # fail early on a bad override
+        Conditions(**{"rate_hz": rate_hz, **fixed})
+    except (TypeError, ValueError) as exc:
+        raise DatasetError(f"conditions: {exc}") from None
     people = {name: get_participant(name) for name in participants}  # fail early on a bad name
     jobs = [
-        _Job(out, name, k, scene_seed(seed, k), trials, _seed(seed, name, k), rate_hz)
+        _Job(
+            out,
+            name,
+            k,
+            scene_seed(seed, k) if mix == "paper" else _seed(seed, "scene", name, k),
+            trials,
+            _seed(seed, name, k),
+            rate_hz,
+            mix,
+            tuple(sorted(fixed.items())),
+        )
         for name in people
         for k in range(scenes)
     ]
@@ -112,6 +137,8 @@ def generate_dataset(
         "source": "synthetic",
         "seed": seed,
         "rate_hz": rate_hz,
+        "mix": mix,
+        "overrides": fixed,
         "scenes": scenes,
         "trials_per_scene": trials,
         "participants": {name: vars(p) for name, p in people.items()},
@@ -124,9 +151,13 @@ def episode_path(participant: str, scene_index: int, trial_index: int) -> Path:
     return Path("episodes") / participant / f"s{scene_index:03d}_t{trial_index}.mcap"
 
 
-def episode_entry(rel: Path, info: TrialInfo, frames: int, t_release: float) -> dict[str, Any]:
+def episode_entry(
+    rel: Path, info: TrialInfo, frames: int, t_release: float, conditions: dict[str, Any] | None = None
+) -> dict[str, Any]:
     """The manifest row of one episode."""
+    extra = {} if conditions is None else {"conditions": conditions}
     return {
+        **extra,
         "file": str(rel),
         "participant": info.participant,
         "scene": info.scene_index,
@@ -169,13 +200,26 @@ def _seed(seed: int, *keys: object) -> int:
 
 
 def _run_job(job: _Job) -> list[dict[str, Any]]:
+    from dataclasses import replace
+
+    from ahead.synth.conditions import Conditions, draw_conditions, make_scene
     from ahead.synth.operator import SyntheticOperator
     from ahead.synth.participants import participant as get_participant
-    from ahead.synth.scenes import generate_scene
 
-    scene = generate_scene(np.random.default_rng(job.scene_seed))
+    scene_rng = np.random.default_rng(job.scene_seed)
+    if job.mix == "broad":
+        conditions = replace(draw_conditions(scene_rng), **dict(job.overrides))
+    else:
+        conditions = Conditions(rate_hz=job.rate_hz, **dict(job.overrides))
+    scene = make_scene(scene_rng, conditions.layout)
     rng = np.random.default_rng(job.trial_seed)
-    operator = SyntheticOperator(get_participant(job.participant), rate_hz=job.rate_hz, seed=job.trial_seed)
+    operator = SyntheticOperator(
+        get_participant(job.participant),
+        rate_hz=conditions.rate_hz,
+        seed=job.trial_seed,
+        rigid_hand=conditions.rigid_hand,
+        drop_bursts_per_s=conditions.drop_bursts_per_s,
+    )
     n = min(job.trials, len(scene.objects), len(scene.slots))
     objects = rng.choice(len(scene.objects), size=n, replace=False)
     slots = rng.choice(len(scene.slots), size=n, replace=False)
@@ -195,6 +239,8 @@ def _run_job(job: _Job) -> list[dict[str, Any]]:
         )
         rel = episode_path(job.participant, job.scene_index, k)
         write_episode(job.out / rel, info, scene, motion.messages())
-        rows.append(episode_entry(rel, info, len(motion.times), float(motion.t_release)))
+        rows.append(
+            episode_entry(rel, info, len(motion.times), float(motion.t_release), conditions.to_dict())
+        )
         t0 = float(motion.t_release) + 5.0
     return rows

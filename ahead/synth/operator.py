@@ -59,6 +59,10 @@ UI_DELAY_S: Final = (0.5, 1.5)  # reading and operating a UI panel: menu -> sele
 
 # Headset timing: jitter of the frame timestamps, dropped and repeated tracking frames.
 JITTER_SD_S: Final = 0.0015
+MIN_RATE_HZ: Final = 20.0  # below the protocol's nominal 30 Hz: a struggling tracker or a slow link
+DROP_BURST_FRAMES: Final = (2, 8)
+RIGID_APERTURE: Final = 0.045  # thumb-index tip distance of a hand closed around a controller, metres
+RIGID_CURL: Final = 0.7
 DROPPED_FRAME_P: Final = 0.008
 REPEATED_FRAME_P: Final = 0.008
 DROPOUT_S: Final = (0.05, 0.30)
@@ -386,11 +390,25 @@ class _Plan:
 class SyntheticOperator:
     """A synthetic person performing pick-and-place trials in a scene (see the module docstring)."""
 
-    def __init__(self, participant: Participant, *, rate_hz: float = 60.0, seed: int | None = None) -> None:
-        if not 30.0 <= rate_hz <= 120.0:
-            raise ValueError(f"rate_hz must be within the protocol's 30-120 Hz, got {rate_hz}")
+    def __init__(
+        self,
+        participant: Participant,
+        *,
+        rate_hz: float = 60.0,
+        seed: int | None = None,
+        rigid_hand: bool = False,
+        drop_bursts_per_s: float = 0.0,
+    ) -> None:
+        """``rigid_hand``: the fingers keep one shape (a hand holding a controller streams a rigid hand);
+        ``drop_bursts_per_s``: bursts of 2-8 consecutive frames that never arrive (Wi-Fi stalls)."""
+        if not MIN_RATE_HZ <= rate_hz <= 120.0:
+            raise ValueError(f"rate_hz must be within {MIN_RATE_HZ:g}-120 Hz, got {rate_hz}")
+        if not drop_bursts_per_s >= 0.0:
+            raise ValueError(f"drop_bursts_per_s must be >= 0, got {drop_bursts_per_s}")
         self.participant = participant
         self.rate_hz = float(rate_hz)
+        self.rigid_hand = rigid_hand
+        self.drop_bursts_per_s = float(drop_bursts_per_s)
         self.rng = np.random.default_rng(seed)
         self._last_palm: FloatArray | None = None
         self._last_rotation: FloatArray | None = None
@@ -915,6 +933,12 @@ class SyntheticOperator:
         period = 1.0 / self.rate_hz
         n = int(np.ceil(duration * self.rate_hz)) + 2
         keep = rng.random(n) >= DROPPED_FRAME_P
+        if self.drop_bursts_per_s:  # drawn only when asked for: the default stream stays as it was
+            lo, hi = DROP_BURST_FRAMES
+            for _ in range(rng.poisson(self.drop_bursts_per_s * duration)):
+                a = int(rng.integers(1, n))
+                keep[a : a + int(rng.integers(lo, hi, endpoint=True))] = False
+            keep[-1] = True  # the grid still covers the whole trial
         keep[0] = True
         jitter = np.clip(rng.normal(0.0, JITTER_SD_S, n), -0.3 * period, 0.3 * period)
         jitter[0] = 0.0
@@ -1030,6 +1054,9 @@ class SyntheticOperator:
         lo, hi = aperture_range(p.hand_scale)
         ap = np.clip(aperture + 0.6 * sd * _lowpass_noise(rng, n, 1, rate, 4.0)[:, 0], lo, hi)
         cu = np.clip(curl + 0.03 * _lowpass_noise(rng, n, 1, rate, 4.0)[:, 0], 0.0, 1.0)
+        if self.rigid_hand:  # the controller fixes the grip: no aperture or curl signal at all
+            ap = np.full(n, float(np.clip(RIGID_APERTURE * p.hand_scale, lo, hi)))
+            cu = np.full(n, RIGID_CURL)
         joints = hand_joints(palm + tremor + pos_noise, quat_multiply(rot_noise, rot), ap, p.hand_scale, cu)
         joints += 0.25 * sd * rng.standard_normal(joints.shape)
         tracked = np.ones(n, dtype=bool)

@@ -268,11 +268,40 @@ POPULATION: dict[str, tuple[float, float]] = {
 }
 _LOG_UNIFORM = frozenset({"speed"})
 
+# A wider population for training (``broad:<seed>``): people unlike p1-p5 and the ``random:`` ones, so
+# that a model trained on it has seen weak and strong head lead (including heads that point straight at
+# the target, as real people's do: FACTS.md), fast and slow, hesitant and noisy operators, and short and
+# long reaches. ``random:<seed>`` keeps POPULATION, so held-out ``random:`` people stay unlike training.
+BROAD_POPULATION: dict[str, tuple[float, float]] = {
+    **POPULATION,
+    "speed": (0.6, 1.8),
+    "curvature": (0.0, 0.28),
+    "transport_curvature": (0.04, 0.36),
+    "head_lead_s": (0.0, 1.1),
+    "head_gain": (0.15, 1.0),
+    "hesitation_rate": (0.0, 0.5),
+    "correction_rate": (0.0, 0.6),
+    "reaction_s": (0.25, 1.3),
+    "hand_scale": (0.82, 1.18),
+    "tremor_m": (0.0002, 0.0030),
+    "tracking_noise_m": (0.0008, 0.0090),
+    "dropout_rate": (0.0, 0.5),
+    "overshoot_rate": (0.0, 0.45),
+    "gaze_to_slot_s": (-0.45, 0.35),
+    "scan_rate": (0.0, 0.5),
+    "eye_height_m": (0.36, 0.60),
+    "seat_z_m": (-0.82, -0.52),
+    "lean_gain": (0.35, 0.95),
+    "rest_height_m": (0.10, 0.32),
+}
 
-def random_participant(rng: np.random.Generator, id: str = "random") -> Participant:
-    """A new person drawn from ``POPULATION`` (every parameter independently)."""
+
+def random_participant(
+    rng: np.random.Generator, id: str = "random", population: dict[str, tuple[float, float]] | None = None
+) -> Participant:
+    """A new person drawn from ``population`` (default ``POPULATION``; every parameter independently)."""
     values: dict[str, float] = {}
-    for name, (lo, hi) in POPULATION.items():
+    for name, (lo, hi) in (population or POPULATION).items():
         if name in _LOG_UNIFORM:
             values[name] = float(np.exp(rng.uniform(np.log(lo), np.log(hi))))
         else:
@@ -280,15 +309,19 @@ def random_participant(rng: np.random.Generator, id: str = "random") -> Particip
     return Participant(id=id, **values)
 
 
-_RANDOM = re.compile(r"^random:(\d+)$")
+_RANDOM = re.compile(r"^(random|broad):(\d+)$")
 
 
 def participant(name: str) -> Participant:
-    """``"p1"``..``"p5"``, or ``"random:<seed>"`` for a reproducible draw from the population."""
+    """``"p1"``..``"p5"``, ``"random:<seed>"`` for a reproducible draw from the population, or
+    ``"broad:<seed>"`` for one from the wider training population (``BROAD_POPULATION``)."""
     if name in PARTICIPANTS:
         return PARTICIPANTS[name]
     m = _RANDOM.match(name)
     if m:
-        return random_participant(np.random.default_rng(int(m.group(1))), id=name)
-    valid = ", ".join([*PARTICIPANTS, "random:<seed>"])
+        # The two populations get different streams: broad:7 is not random:7 with wider ranges.
+        seed = int(m.group(2)) if m.group(1) == "random" else [int(m.group(2)), 0xB40AD]
+        population = POPULATION if m.group(1) == "random" else BROAD_POPULATION
+        return random_participant(np.random.default_rng(seed), id=name, population=population)
+    valid = ", ".join([*PARTICIPANTS, "random:<seed>", "broad:<seed>"])
     raise ValueError(f"unknown participant {name!r}; valid names are {valid}")
