@@ -18,7 +18,7 @@ lr: 0.002
 weight_decay: 0.0001
 patience: 4
 val_fraction: 0.1
-bf16: true
+bf16: false               # fp32: this CPU has no native bf16; autocast made training ~1.3x slower (bench/train.py)
 seed: 0
 augment:
   yaw_deg: 45.0             # about the head's up axis: people turn their heads differently

@@ -1,9 +1,9 @@
 """Building blocks of the intent model, in plain torch so that they export cleanly to ONNX.
 
-GATv2 runs over the fixed 21-joint hand tree. Instead of a scatter over an edge list it gathers the
-two ends of every edge and moves edge weights with constant matrices: the graph never changes, so this
-is exact, and it exports as Gather and MatMul (FACTS.md: scatter with duplicate indices is where
-exporters go wrong).
+GATv2 runs over the fixed 21-joint hand tree. The graph never changes, so every gather and scatter over
+it is a MatMul with a constant matrix: exact, cheap to differentiate, and it exports as MatMul
+(FACTS.md: scatter with duplicate indices is where exporters go wrong). GATv2Reference is the previous,
+edge-list implementation (any graph), kept as the reference the benchmark and the tests compare with.
 """
 
 from __future__ import annotations
@@ -27,8 +27,155 @@ def hand_edges() -> tuple[Tensor, Tensor]:
     return src, dst
 
 
+def forest_parents(src: Tensor, dst: Tensor, nodes: int) -> Tensor:
+    """Parent of every node (a root is its own parent) of the forest that ``(src, dst)`` describes:
+    every undirected edge in both directions plus one self loop per node, nothing else. Roots are the
+    lowest index of each tree; which node is the root does not change the layer's function."""
+    pairs = list(zip(src.tolist(), dst.tolist(), strict=True))
+    directed = set(pairs)
+    if len(directed) != len(pairs):
+        raise ValueError("duplicate edges")
+    if any((j, j) not in directed for j in range(nodes)):
+        raise ValueError("every node needs a self loop")
+    neighbours: list[list[int]] = [[] for _ in range(nodes)]
+    for a, b in directed:
+        if a != b:
+            if (b, a) not in directed:
+                raise ValueError(f"edge {a}->{b} without {b}->{a}: the graph must be undirected")
+            neighbours[b].append(a)
+    parent = list(range(nodes))
+    seen = [False] * nodes
+    for root in range(nodes):
+        if seen[root]:
+            continue
+        seen[root], queue = True, [root]
+        while queue:
+            a = queue.pop()
+            for b in sorted(neighbours[a]):
+                if b == parent[a]:
+                    continue
+                if seen[b]:
+                    raise ValueError("the graph has a cycle: GATv2 needs a forest (use GATv2Reference)")
+                seen[b], parent[b] = True, a
+                queue.append(b)
+    return torch.tensor(parent, dtype=torch.long)
+
+
 class GATv2(nn.Module):
-    """One GATv2 layer (Brody et al. 2022) with ``heads`` concatenated heads, over a fixed graph.
+    """One GATv2 layer (Brody et al. 2022) with ``heads`` concatenated heads, over a fixed forest
+    (the hand tree: every edge both ways and a self loop per node).
+
+    ``e_ij = a^T LeakyReLU(W_s x_j + W_t x_i)``; ``alpha_ij`` is the softmax of ``e_ij`` over the edges
+    into ``i``; ``out_i = sum_j alpha_ij W_s x_j + b``.
+
+    Written for a CPU, where this layer's cost is memory traffic, not arithmetic. In a forest every
+    edge into node ``i`` is one of three kinds, each aligned with a node: its self loop (``j = i``),
+    the edge from its parent (``j = p(i)``) and the edge from ``i`` to its parent (target ``p(i)``).
+    So the edge scores are three node-sized tensors built from ``W_s x``, ``W_t x`` and the same at the
+    parents (one small MatMul with a constant one-hot matrix, no Gather/Scatter: its gradient is a
+    MatMul too), and no edge list, scatter or per-edge gather is needed. A root has no parent: its two
+    parent slots equal its self loop's score and get weight 0. The per-head dot with ``att`` is one
+    MatMul against a block-diagonal (D, H) matrix. For a narrow input (the first layer, 3-D joints)
+    the three edge sums come straight out of one GEMM on ``[x, x_parent]``, which is cheaper than
+    writing and re-reading ``W_s x`` and ``W_t x``. The softmax and the weighted sum run on a dense
+    (heads x nodes x nodes) attention matrix per graph (one small batched MatMul). Same parameters
+    (``lin.weight``, ``att``, ``bias``) and the same function as :class:`GATv2Reference`.
+    """
+
+    gather: Tensor
+    spread: Tensor
+    slot_mask: Tensor
+    head_mask: Tensor
+
+    #: Inputs at most this wide take the direct path (edge sums from one GEMM on ``[x, x_parent]``).
+    DIRECT_MAX_IN = 8
+
+    def __init__(self, in_dim: int, out_dim: int, heads: int, src: Tensor, dst: Tensor) -> None:
+        super().__init__()
+        if out_dim % heads:
+            raise ValueError(f"out_dim {out_dim} is not a multiple of heads {heads}")
+        self.heads, self.head_dim = heads, out_dim // heads
+        self.nodes = n = int(torch.max(torch.cat([src, dst]))) + 1
+        self.in_dim, self.out_dim = in_dim, out_dim
+        self.direct = in_dim <= self.DIRECT_MAX_IN
+        self.lin = nn.Linear(in_dim, 2 * out_dim, bias=False)  # W_s and W_t stacked, as before
+        self.att = nn.Parameter(torch.empty(heads, self.head_dim))
+        self.bias = nn.Parameter(torch.zeros(out_dim))
+        parent = forest_parents(src, dst, n)
+        nodes = torch.arange(n)
+        root = parent == nodes
+        # (gather @ v)[i] = v[parent(i)]
+        self.register_buffer("gather", nn.functional.one_hot(parent, n).float(), persistent=False)
+        # Score slots (k, i): k = 0 self loop i -> i, 1 parent(i) -> i, 2 i -> parent(i). Row k*n + i
+        # of ``spread`` puts that slot's weight at (target, source) of a flattened (n x n) matrix.
+        target = torch.cat([nodes, nodes, parent])
+        source = torch.cat([nodes, parent, nodes])
+        spread = torch.zeros(3 * n, n * n)
+        spread[torch.arange(3 * n), target * n + source] = 1.0
+        self.register_buffer("spread", spread, persistent=False)
+        slot_mask = torch.ones(3, n, 1)
+        slot_mask[1:, root] = 0.0  # a root has no parent edges
+        self.register_buffer("slot_mask", slot_mask, persistent=False)
+        heads_of = torch.arange(out_dim) // self.head_dim
+        self.register_buffer("head_mask", nn.functional.one_hot(heads_of, heads).float(), persistent=False)
+        for half in self.lin.weight.data.chunk(2, dim=0):
+            nn.init.xavier_uniform_(half)
+        nn.init.xavier_uniform_(self.att)
+
+    def forward(self, x: Tensor) -> Tensor:
+        """``x`` (..., nodes, in_dim) -> (..., nodes, out_dim).
+
+        Under CPU autocast the layer still runs in float32: its work is memory-bound elementwise ops
+        and thin MatMuls, which bfloat16 makes slower on CPUs without native bf16 arithmetic (the
+        whole model trained 1.8x faster under bf16 autocast with this layer in float32 on the 2-core
+        training machine, ``bench/train.py``), and the result is float32 either way (the bias add
+        promotes it).
+        """
+        if x.device.type == "cpu" and torch.is_autocast_enabled("cpu"):
+            with torch.autocast("cpu", enabled=False):
+                return self._forward(x.float())
+        return self._forward(x)
+
+    def _forward(self, x: Tensor) -> Tensor:
+        h, c, n, d = self.heads, self.head_dim, self.nodes, self.out_dim
+        att = self.head_mask * self.att.reshape(-1, 1)  # (D, H) block-diagonal: per-head dot products
+        w_s, w_t = self.lin.weight.split(d, dim=0)
+        if self.direct:
+            # [W_s x + W_t x, W_s x_p + W_t x, W_s x + W_t x_p] from one GEMM on [x, x_p].
+            zero = torch.zeros_like(w_s)
+            w_edge = torch.cat(
+                [torch.cat([w_s + w_t, zero], 1), torch.cat([w_t, w_s], 1), torch.cat([w_s, w_t], 1)]
+            )
+            u = nn.functional.linear(torch.cat([x, self.gather @ x], dim=-1), w_edge)
+            e = (nn.functional.leaky_relu(u.unflatten(-1, (3, d)), 0.2) @ att).transpose(-2, -3)
+            xs = nn.functional.linear(x, w_s)
+        else:
+            xs, xt = nn.functional.linear(x, w_s), nn.functional.linear(x, w_t)
+            xs_p, xt_p = self.gather @ xs, self.gather @ xt
+            e = torch.stack(
+                [nn.functional.leaky_relu(u, 0.2) @ att for u in (xs + xt, xs_p + xt, xs + xt_p)], dim=-3
+            )
+        # e: (..., 3, N, H). One constant per graph and head leaves every softmax unchanged and keeps
+        # exp finite; a root's parent slots hold its self-loop score, so the maximum is a real one.
+        w = torch.exp(e - e.amax(dim=(-3, -2), keepdim=True)) * self.slot_mask
+        lead = w.shape[:-3]
+        dense = (w.flatten(-3, -2).transpose(-1, -2).contiguous() @ self.spread).reshape(-1, n, n)
+        # Row i: weights of the edges into node i (0 off the graph); every node has its self loop, the
+        # epsilon only guards rows whose weights all underflowed.
+        alpha = dense / (dense.sum(dim=-1, keepdim=True) + 1e-20)
+        values = xs.unflatten(-1, (h, c)).transpose(-2, -3).reshape(-1, n, c)
+        out = torch.bmm(alpha, values)
+        if out.requires_grad:
+            # bmm's backward falls back to one matmul per graph when its incoming gradient is strided
+            # (as the transpose below makes it): ten times slower. A contiguous copy avoids that.
+            out.register_hook(torch.Tensor.contiguous)
+        out = out.reshape(*lead, h, n, c)  # (..., H, N, C)
+        return out.transpose(-2, -3).flatten(-2) + self.bias
+
+
+class GATv2Reference(nn.Module):
+    """The previous GATv2 implementation, over any fixed graph: kept as the reference that
+    ``bench/train.py`` and the tests measure :class:`GATv2` against (same parameters, same function).
 
     ``e_ij = a^T LeakyReLU(W_s x_j + W_t x_i)``; ``alpha_ij`` is the softmax of ``e_ij`` over the edges
     into ``i``; ``out_i = sum_j alpha_ij W_s x_j + b``.

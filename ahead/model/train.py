@@ -11,11 +11,14 @@ accumulated: the same update) because the GATv2 edge tensors of 25 windows stay 
 learning-rate schedule follows the larger of step and time progress, so a run cut short by
 ``max_minutes`` still anneals.
 
-Augmentation, for people and motion the model has not seen: a random rotation of the whole window
-about the head's vertical axis (the head-centric frame turns with the head, so an operator who turns
-their head further than our synthetic ones puts the scene at other bearings), tracking noise on the
-joints, and a random order of the candidates (the entity tokens carry positional encodings; the
-order of a scene's objects means nothing).
+Long runs (:mod:`ahead.model.resume`): the run keeps a resume file, rewritten every
+``checkpoint_minutes`` and at every epoch's end, and ``train(resume_from=...)`` continues it exactly;
+``max_minutes`` and the time part of the schedule count the training time of every sitting, so a
+resumed run with a larger ``max_minutes`` goes on training (on a schedule stretched to the new budget:
+the learning rate rises to where that schedule stands, a warm restart). Several processes
+(:mod:`ahead.model.distributed`, ``torchrun``) train one model data-parallel, on CPUs or CUDA GPUs.
+
+Batches and their augmentation: :mod:`ahead.model.batches`.
 """
 
 from __future__ import annotations
@@ -23,6 +26,7 @@ from __future__ import annotations
 import math
 import time
 from collections.abc import Callable
+from contextlib import nullcontext
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Literal
@@ -32,31 +36,35 @@ import numpy.typing as npt
 import torch
 from pydantic import BaseModel, ConfigDict, Field
 from torch import Tensor
+from torch.nn.parallel import DistributedDataParallel
 from tqdm import tqdm
 
 from ahead.data.windows import WindowPhase, WindowSet
+from ahead.model.batches import AugmentConfig, Tensors, batch_loss
 from ahead.model.checkpoint import save_checkpoint
+from ahead.model.distributed import Device, Dist, single
 from ahead.model.net import IntentNet, ModelArgs, PhaseView, Target, UnifiedNet, build
+from ahead.model.resume import EpochLog, RunState, fingerprint, load_resume, restore, save_resume
+
+__all__ = ["AugmentConfig", "EpochLog", "TrainConfig", "TrainResult", "evaluate_loss", "predict", "train"]
+
+
+Stop = Literal["epochs", "early", "time", "steps"]
 
 
 class _Strict(BaseModel):
     model_config = ConfigDict(extra="forbid", frozen=True)
 
 
-class AugmentConfig(_Strict):
-    yaw_deg: float = Field(
-        default=45.0,
-        ge=0,
-        description="uniform rotation about the head's up axis: people turn their heads differently",
-    )
-    joint_noise_m: float = Field(default=0.002, ge=0, description="per-joint Gaussian tracking noise")
-    permute: bool = Field(default=True, description="shuffle the order of the valid candidates")
-
-
 class TrainConfig(_Strict):
     """One training run. ``ahead train`` builds it from a YAML file and ``--set`` overrides."""
 
     model: ModelArgs = Field(default_factory=ModelArgs)
+    calibrate: bool = Field(
+        default=True,
+        description="per-phase models: fit a temperature on the validation windows and fold it in, so "
+        "confidence means what it says (the controller latches at 0.65)",
+    )
     epochs: int = Field(default=12, ge=1)
     batch_size: int = Field(default=100, ge=1, description="B of the paper")
     micro_batch: int = Field(default=25, ge=1, description="windows per forward pass; same gradient")
@@ -67,22 +75,26 @@ class TrainConfig(_Strict):
     patience: int = Field(default=3, ge=1, description="epochs without a better validation loss")
     val_fraction: float = Field(default=0.1, gt=0, lt=1, description="episodes held out for validation")
     val_stride: int = Field(default=5, ge=1)
-    max_minutes: float | None = Field(default=None, gt=0, description="stop after this long (keeps the best)")
-    bf16: bool = Field(default=True, description="bfloat16 autocast on CPU: about 1.4x faster")
+    max_minutes: float | None = Field(
+        default=None,
+        gt=0,
+        description="stop after this much training time, summed over resumed sittings (keeps the best)",
+    )
+    max_steps: int | None = Field(
+        default=None,
+        ge=1,
+        description="stop after this many optimizer steps, as if killed (no validation; the lr "
+        "schedule still spans `epochs`): to cut a run at a known point and resume it",
+    )
+    checkpoint_minutes: float = Field(
+        default=3.0, gt=0, description="rewrite the resume file this often (and at every epoch's end)"
+    )
+    device: Device = Field(default="auto", description="auto: a CUDA GPU where there is one, else the CPU")
+    bf16: bool = Field(default=True, description="bfloat16 autocast (on CPU about 1.4x faster)")
     threads: int | None = Field(default=None, ge=1, description="torch threads (default: all cores)")
     seed: int = 0
     augment: AugmentConfig = Field(default_factory=AugmentConfig)
     exclude: tuple[str, ...] = Field(default=(), description="participants left out (LOSO hold-out)")
-
-
-@dataclass
-class EpochLog:
-    epoch: int
-    train_loss: float
-    val_loss: float
-    val_top1: float
-    seconds: float
-    lr: float
 
 
 @dataclass
@@ -94,7 +106,7 @@ class TrainResult:
     best_val_top1: float = 0.0
     seconds: float = 0.0
     windows_seen: int = 0
-    stopped: Literal["epochs", "early", "time"] = "epochs"
+    stopped: Stop = "epochs"
 
     def meta(
         self, config: TrainConfig, windows: WindowSet, extra: dict[str, Any] | None = None
@@ -128,103 +140,6 @@ def window_rank(windows: WindowSet) -> npt.NDArray[np.int64]:
     return np.arange(len(episode)) - np.repeat(start, lengths)
 
 
-class _Tensors:
-    """Zero-copy torch views of a WindowSet and the batch preparation (augmentation) on them."""
-
-    def __init__(self, windows: WindowSet) -> None:
-        self.hand = torch.from_numpy(windows.hand)
-        self.head = torch.from_numpy(windows.head)
-        self.objects = torch.from_numpy(windows.objects)
-        self.object_mask = torch.from_numpy(windows.object_mask)
-        self.slots = torch.from_numpy(windows.slots)
-        self.slot_mask = torch.from_numpy(windows.slot_mask)
-        self.object_target = torch.from_numpy(windows.object_target)
-        self.slot_target = torch.from_numpy(windows.slot_target)
-        self.pre = torch.from_numpy(windows.phase == WindowPhase.PRE_GRASP)
-
-    def batch(self, idx: Tensor, aug: AugmentConfig | None, gen: torch.Generator | None) -> dict[str, Tensor]:
-        hand = self.hand[idx].clone()
-        head = self.head[idx].clone()
-        objects = self.objects[idx].clone()
-        slots = self.slots[idx].clone()
-        object_mask, slot_mask = self.object_mask[idx], self.slot_mask[idx]
-        object_target, slot_target = self.object_target[idx], self.slot_target[idx]
-        if aug is not None:
-            n = idx.numel()
-            if aug.yaw_deg > 0:
-                yaw = (torch.rand(n, generator=gen) * 2 - 1) * math.radians(aug.yaw_deg)
-                hand = _yaw(hand, yaw)
-                head = torch.cat([_yaw(head[..., :3], yaw), _yaw(head[..., 3:], yaw)], dim=-1)
-                objects = _yaw(objects.unflatten(-1, (-1, 3)), yaw).flatten(-2)
-                slots = torch.cat([_yaw(slots[..., :3], yaw), slots[..., 3:]], dim=-1)
-            if aug.joint_noise_m > 0:
-                hand = hand + torch.randn(hand.shape, generator=gen) * aug.joint_noise_m
-            if aug.permute:
-                objects, object_mask, object_target = _permute(objects, object_mask, object_target, gen)
-                slots, slot_mask, slot_target = _permute(slots, slot_mask, slot_target, gen)
-        return {
-            "hand": hand,
-            "head": head,
-            "objects": objects,
-            "object_mask": object_mask,
-            "slots": slots,
-            "slot_mask": slot_mask,
-            "object_target": object_target,
-            "slot_target": slot_target,
-            "pre": self.pre[idx],
-        }
-
-
-def _yaw(points: Tensor, yaw: Tensor) -> Tensor:
-    """Rotate (n, ..., 3) points about y by yaw (n,): y is up in the head-centric frame, whose axes are
-    the head's own (Unity's: x right, y up, z forward)."""
-    c, s = torch.cos(yaw), torch.sin(yaw)
-    shape = (-1,) + (1,) * (points.dim() - 2)
-    c, s = c.view(shape), s.view(shape)
-    x, y, z = points.unbind(-1)
-    return torch.stack([c * x + s * z, y, c * z - s * x], dim=-1)
-
-
-def _permute(
-    entities: Tensor, mask: Tensor, target: Tensor, gen: torch.Generator | None
-) -> tuple[Tensor, Tensor, Tensor]:
-    """Shuffle the valid candidates of each row (padding stays last) and follow the target."""
-    keys = torch.rand(mask.shape, generator=gen).masked_fill(~mask, 2.0)
-    order = keys.argsort(dim=1)  # new position -> old index
-    entities = entities.gather(1, order.unsqueeze(-1).expand_as(entities))
-    mask = mask.gather(1, order)
-    target = (order == target.unsqueeze(1)).int().argmax(dim=1)
-    return entities, mask, target
-
-
-def _loss(net: IntentNet | UnifiedNet, b: dict[str, Tensor]) -> tuple[Tensor, Tensor, int]:
-    """Summed cross-entropy, number of correct Top-1 predictions, and windows in the batch."""
-    ce = torch.nn.functional.cross_entropy
-    n = int(b["hand"].shape[0])
-    if isinstance(net, UnifiedNet):
-        encoded = net.hand(b["hand"], b["head"])
-        pre = b["pre"]
-        loss = encoded.new_zeros(())
-        correct = torch.zeros((), dtype=torch.long)
-        for rows, branch, ent, mask, tgt in (
-            (pre, net.object, "objects", "object_mask", "object_target"),
-            (~pre, net.slot, "slots", "slot_mask", "slot_target"),
-        ):
-            if bool(rows.any()):
-                logits = branch(encoded[rows], b[ent][rows], b[mask][rows]).float()
-                loss = loss + ce(logits, b[tgt][rows], reduction="sum")
-                correct = correct + (logits.argmax(1) == b[tgt][rows]).sum()
-        return loss, correct, n
-    target = net.args.target
-    ent, mask, tgt = (
-        ("objects", "object_mask", "object_target")
-        if target == "object"
-        else ("slots", "slot_mask", "slot_target")
-    )
-    logits = net(b["hand"], b["head"], b[ent], b[mask]).float()
-    return ce(logits, b[tgt], reduction="sum"), (logits.argmax(1) == b[tgt]).sum(), n
-
-
 def split_episodes(
     windows: WindowSet, rows: npt.NDArray[np.bool_], fraction: float, seed: int
 ) -> npt.NDArray[np.bool_]:
@@ -236,19 +151,18 @@ def split_episodes(
     return rows & np.isin(windows.episode, val_eps)
 
 
-def train(
-    config: TrainConfig,
-    windows: WindowSet,
-    *,
-    out: Path | None = None,
-    progress: bool = True,
-    log: Callable[[str], None] = print,
-) -> TrainResult:
-    """Train one model on ``windows`` (stride 1, as :func:`ahead.data.cache.cached_windows` gives)."""
-    torch.manual_seed(config.seed)
-    gen = torch.Generator().manual_seed(config.seed)
-    if config.threads is not None:
-        torch.set_num_threads(config.threads)
+@dataclass
+class _Plan:
+    """Which windows a run trains and validates on, and how many steps its epochs take."""
+
+    rows: npt.NDArray[np.bool_]  # every window of the run's targets and participants
+    train_rows: int
+    val_idx: Tensor
+    epoch_rows: list[npt.NDArray[np.int64]]  # the windows of each epoch offset
+    total_steps: int
+
+
+def _plan(config: TrainConfig, windows: WindowSet) -> _Plan:
     args = config.model
     targets: tuple[Target, ...] = ("object", "slot") if args.kind == "unified" else (args.target or "object",)
     rows = np.zeros(len(windows), dtype=bool)
@@ -260,89 +174,296 @@ def train(
     val = split_episodes(windows, rows, config.val_fraction, config.seed)
     rank = window_rank(windows)
     train_rows = rows & ~val
-    val_idx = torch.from_numpy(np.flatnonzero(val & (rank % config.val_stride == 0)))
-    tensors = _Tensors(windows)
-    net = build(args)
-    opt = torch.optim.AdamW(net.parameters(), lr=config.lr, weight_decay=config.weight_decay)
     epoch_rows = [
         np.flatnonzero(train_rows & (rank % config.epoch_stride == k)) for k in range(config.epoch_stride)
     ]
     steps_per_epoch = [math.ceil(len(r) / config.batch_size) for r in epoch_rows]
-    total_steps = sum(steps_per_epoch[e % config.epoch_stride] for e in range(config.epochs))
-    budget = None if config.max_minutes is None else config.max_minutes * 60.0
-    result = TrainResult(net=net)
-    best_state: dict[str, Tensor] | None = None
-    stale = 0
-    start = time.perf_counter()
-    step = 0
-    log(
-        f"training {args.kind}{'' if args.kind == 'unified' else ' ' + str(args.target)}: "
-        f"{int(train_rows.sum())} windows ({len(epoch_rows[0])} per epoch), {len(val_idx)} validation, "
-        f"participants {sorted(set(windows.participant[rows].tolist()))}"
+    return _Plan(
+        rows=rows,
+        train_rows=int(train_rows.sum()),
+        val_idx=torch.from_numpy(np.flatnonzero(val & (rank % config.val_stride == 0))),
+        epoch_rows=epoch_rows,
+        total_steps=sum(steps_per_epoch[e % config.epoch_stride] for e in range(config.epochs)),
     )
-    for epoch in range(config.epochs):
-        t0 = time.perf_counter()
-        net.train()
-        idx = torch.from_numpy(epoch_rows[epoch % config.epoch_stride])
-        idx = idx[torch.randperm(len(idx), generator=gen)]
-        total, count = 0.0, 0
+
+
+class _Clock:
+    """Training seconds, those of earlier sittings included."""
+
+    def __init__(self, before: float) -> None:
+        self.before, self.start = before, time.perf_counter()
+
+    def __call__(self) -> float:
+        return self.before + time.perf_counter() - self.start
+
+
+def train(
+    config: TrainConfig,
+    windows: WindowSet,
+    *,
+    out: Path | None = None,
+    checkpoint_to: Path | None = None,
+    resume_from: Path | None = None,
+    dist: Dist | None = None,
+    progress: bool = True,
+    log: Callable[[str], None] = print,
+) -> TrainResult:
+    """Train one model on ``windows`` (stride 1, as :func:`ahead.data.cache.cached_windows` gives).
+
+    ``out`` gets the finished model (the best validated weights). ``checkpoint_to`` is the resume file
+    kept up to date while training, ``resume_from`` one to continue (:mod:`ahead.model.resume`).
+    ``dist`` is this process's rank of a data-parallel run (default: one process on ``config.device``);
+    only rank 0 writes files and logs. The returned ``net`` is on the CPU, in eval mode.
+    """
+    dist = dist if dist is not None else single(config.device)
+    if not dist.main:
+        progress, log = False, _quiet
+    run = _Run(config, windows, dist, checkpoint_to, log)
+    if resume_from is not None:
+        run.resume(resume_from)
+    stop = run.loop(progress)
+    state, net = run.state, run.net
+    result = TrainResult(
+        net=net,
+        history=state.history,
+        best_epoch=state.best_epoch,
+        best_val_loss=state.best_val_loss,
+        best_val_top1=state.best_val_top1,
+        seconds=run.clock(),
+        windows_seen=state.windows_seen,
+        stopped=stop,
+    )
+    if state.best_state is not None:
+        net.load_state_dict(state.best_state)
+    net.eval().to("cpu")
+    extra: dict[str, Any] = {}
+    if config.calibrate and isinstance(net, IntentNet) and dist.main:
+        from ahead.model.calibrate import calibrate
+
+        extra["calibration"] = calibrate(net, config, windows)
+        log(f"calibrated: temperature {extra['calibration']['temperature']:.3f}")
+    if out is not None and dist.main:
+        save_checkpoint(out, net, result.meta(config, windows, extra))
+    return result
+
+
+def _quiet(line: str) -> None:
+    """The log of ranks other than 0."""
+
+
+class _Run:
+    """One sitting of a training run: what it trains with, and where it stands (``state``)."""
+
+    def __init__(
+        self,
+        config: TrainConfig,
+        windows: WindowSet,
+        dist: Dist,
+        checkpoint_to: Path | None,
+        log: Callable[[str], None],
+    ) -> None:
+        self.config, self.dist, self.checkpoint_to, self.log = config, dist, checkpoint_to, log
+        torch.manual_seed(config.seed)
+        self.gen = torch.Generator().manual_seed(config.seed)
+        if config.threads is not None:
+            torch.set_num_threads(config.threads)
+        self.plan = _plan(config, windows)
+        self.tensors = Tensors(windows)
+        self.data = fingerprint(windows)
+        self.net = build(config.model).to(dist.device)
+        self.opt = torch.optim.AdamW(self.net.parameters(), lr=config.lr, weight_decay=config.weight_decay)
+        self.state = RunState()
+        self.clock = _Clock(0.0)
+        self.budget = None if config.max_minutes is None else config.max_minutes * 60.0
+        self.ddp: DistributedDataParallel | None = None
+        args, plan = config.model, self.plan
+        log(
+            f"training {args.kind}{'' if args.kind == 'unified' else ' ' + str(args.target)}"
+            f"{f' on {dist.world} ranks' if dist.parallel else ''} ({dist.device}): "
+            f"{plan.train_rows} windows ({len(plan.epoch_rows[0])} per epoch), {len(plan.val_idx)} "
+            f"validation, participants {sorted(set(windows.participant[plan.rows].tolist()))}"
+        )
+
+    def resume(self, path: Path) -> None:
+        """Continue the run whose resume file is ``path``."""
+        self.state = s = restore(load_resume(path, self.config, self.data), self.net, self.opt, self.gen)
+        self.log(f"resuming {path}: epoch {s.epoch + 1}, step {s.step}, {s.seconds / 60:.1f} min trained")
+
+    def save(self) -> None:
+        """Rewrite the resume file (rank 0)."""
+        if self.checkpoint_to is None or not self.dist.main:
+            return
+        self.state.seconds = self.clock()
+        save_resume(
+            self.checkpoint_to,
+            config=self.config,
+            data=self.data,
+            net=self.net,
+            opt=self.opt,
+            gen=self.gen,
+            state=self.state,
+        )
+
+    def elapsed(self) -> float:
+        """Training seconds, the same on every rank (they decide on the lr and the time budget); 0
+        without a time budget (nothing then depends on the clock but logs and checkpoint times)."""
+        return self.dist.max(self.clock()) if self.budget is not None else 0.0
+
+    def loop(self, progress: bool) -> Stop:
+        """Train epoch after epoch until a stop criterion; keep the resume file up to date."""
+        config, state, dist = self.config, self.state, self.dist
+        if dist.rank:  # other dropout on each rank (the batch generator stays the same on all)
+            torch.manual_seed(config.seed + 7919 * dist.rank + state.step)
+        self.ddp = _parallel(self.net, dist)
+        self.clock = _Clock(state.seconds)  # this sitting's time counts from here
+        while (stop := self.stop_reason()) is None:
+            if state.order is None:  # a new epoch: every epoch_stride-th window at the next offset
+                idx = torch.from_numpy(self.plan.epoch_rows[state.epoch % config.epoch_stride])
+                state.order = idx[torch.randperm(len(idx), generator=self.gen)]
+                state.position, state.epoch_loss, state.epoch_count = 0, 0.0, 0
+                state.epoch_started = self.clock()
+            cut = self.epoch(progress)
+            if cut == "steps":  # as if killed: no validation, the resume file holds this very step
+                stop = cut
+                break
+            self.validate(partial=cut == "time")
+            if cut is None:
+                state.epoch, state.order = state.epoch + 1, None
+            self.save()
+            if cut is not None:
+                stop = cut
+                break
+        state.stopped = stop
+        self.save()
+        return stop
+
+    def stop_reason(self) -> Stop | None:
+        """Why the run ends before its next epoch (or before going on with the current one), if it does."""
+        config, state = self.config, self.state
+        if config.max_steps is not None and state.step >= config.max_steps:
+            return "steps"
+        if self.budget is not None and self.elapsed() > self.budget:
+            return "time"
+        if state.order is None and state.epoch >= config.epochs:
+            return "epochs"
+        if state.order is None and state.stale >= config.patience:
+            return "early"
+        return None
+
+    def epoch(self, progress: bool) -> Literal["time", "steps"] | None:
+        """Train on the rest of the current epoch; why it stopped before the epoch's end, if it did."""
+        config, state, budget = self.config, self.state, self.budget
+        assert state.order is not None
+        self.net.train()
+        next_save = self.clock() + config.checkpoint_minutes * 60.0
         bar = tqdm(
-            range(0, len(idx), config.batch_size),
-            desc=f"epoch {epoch + 1}/{config.epochs}",
+            range(state.position, len(state.order), config.batch_size),
+            desc=f"epoch {state.epoch + 1}/{config.epochs}",
             unit="batch",
             disable=not progress,
             leave=False,
         )
-        lr = config.lr
         for s in bar:
-            elapsed = time.perf_counter() - start
-            p = max(step / max(total_steps, 1), elapsed / budget if budget else 0.0)
-            lr = _lr(config, min(p, 1.0))
-            for g in opt.param_groups:
-                g["lr"] = lr
-            batch_idx = idx[s : s + config.batch_size]
-            opt.zero_grad(set_to_none=True)
-            for m in range(0, len(batch_idx), config.micro_batch):
-                b = tensors.batch(batch_idx[m : m + config.micro_batch], config.augment, gen)
-                with torch.autocast("cpu", dtype=torch.bfloat16, enabled=config.bf16):
-                    loss, _, _ = _loss(net, b)
-                (loss / len(batch_idx)).backward()
+            if config.max_steps is not None and state.step >= config.max_steps:
+                return "steps"
+            elapsed = self.elapsed()
+            if budget is not None and elapsed > budget:
+                return "time"
+            p = max(state.step / max(self.plan.total_steps, 1), elapsed / budget if budget else 0.0)
+            state.lr = _lr(config, min(p, 1.0))
+            for g in self.opt.param_groups:
+                g["lr"] = state.lr
+            batch_idx = state.order[s : s + config.batch_size]
+            self.opt.zero_grad(set_to_none=True)
+            (loss,) = self.dist.sum(self.gradients(batch_idx))
+            torch.nn.utils.clip_grad_norm_(self.net.parameters(), 5.0)
+            self.opt.step()
+            state.step += 1
+            state.position = s + len(batch_idx)
+            state.epoch_loss += loss
+            state.epoch_count += len(batch_idx)
+            state.windows_seen += len(batch_idx)
+            bar.set_postfix(loss=f"{state.epoch_loss / state.epoch_count:.3f}")
+            if self.clock() >= next_save:
+                self.save()
+                next_save = self.clock() + config.checkpoint_minutes * 60.0
+        return None
+
+    def gradients(self, batch_idx: Tensor) -> float:
+        """Accumulate the gradient of the batch's mean loss; the loss summed over this rank's windows.
+
+        Every rank augments the whole batch (so the generator draws the same on all ranks, and as in
+        one process) and trains on its slice in micro-batches; the last backward all-reduces (averages)
+        the gradients, hence the weight ``world / len(batch)``: the average is the one-process gradient.
+        """
+        config, dist = self.config, self.dist
+        b = self.tensors.batch(batch_idx, config.augment, self.gen)
+        mine = dist.shard(len(batch_idx))
+        weight = dist.world / len(batch_idx)
+        if mine.start == mine.stop:  # fewer windows than ranks: take part in the all-reduce with none
+            mine, weight = slice(0, 1), 0.0
+        starts = range(mine.start, mine.stop, config.micro_batch)
+        total = 0.0
+        for k, m in enumerate(starts):
+            end = min(m + config.micro_batch, mine.stop)
+            part = {key: v[m:end].to(dist.device) for key, v in b.items()}
+            local = self.ddp.no_sync() if self.ddp is not None and k < len(starts) - 1 else nullcontext()
+            with local:
+                with torch.autocast(dist.device.type, dtype=torch.bfloat16, enabled=config.bf16):
+                    loss, _, _ = self.ddp(part) if self.ddp is not None else batch_loss(self.net, part)
+                (loss * weight).backward()
+            if weight:
                 total += float(loss.detach())
-            count += len(batch_idx)
-            torch.nn.utils.clip_grad_norm_(net.parameters(), 5.0)
-            opt.step()
-            step += 1
-            bar.set_postfix(loss=f"{total / max(count, 1):.3f}")
-            if budget is not None and time.perf_counter() - start > budget:
-                break
-        result.windows_seen += count
-        val_loss, val_top1 = evaluate_loss(net, tensors, val_idx)
-        entry = EpochLog(epoch + 1, total / max(count, 1), val_loss, val_top1, time.perf_counter() - t0, lr)
-        result.history.append(entry)
-        improved = val_loss < result.best_val_loss
-        log(
+        return total
+
+    def validate(self, partial: bool) -> None:
+        """Validate the weights after (part of) an epoch: history, best weights, patience."""
+        state, val_idx = self.state, self.plan.val_idx
+        mine = val_idx[self.dist.shard(len(val_idx))]
+        loss_sum, correct = self.dist.sum(*_eval_sums(self.net, self.tensors, mine))
+        n = len(val_idx)
+        val_loss, val_top1 = (loss_sum / n, correct / n) if n else (math.nan, math.nan)
+        train_loss = state.epoch_loss / max(state.epoch_count, 1)
+        seconds = self.clock() - state.epoch_started
+        entry = EpochLog(state.epoch + 1, train_loss, val_loss, val_top1, seconds, state.lr, partial)
+        state.history.append(entry)
+        improved = val_loss < state.best_val_loss
+        self.log(
             f"epoch {entry.epoch:2d}  train {entry.train_loss:.3f}  val {val_loss:.3f}  "
-            f"val top-1 {val_top1:.3f}  {entry.seconds:.0f} s{'  *' if improved else ''}"
+            f"val top-1 {val_top1:.3f}  {entry.seconds:.0f} s{' (cut short)' if partial else ''}"
+            f"{'  *' if improved else ''}"
         )
         if improved:
-            result.best_val_loss, result.best_val_top1, result.best_epoch = val_loss, val_top1, epoch + 1
-            best_state = {k: v.detach().clone() for k, v in net.state_dict().items()}
-            stale = 0
+            state.best_val_loss, state.best_val_top1, state.best_epoch = val_loss, val_top1, entry.epoch
+            state.best_state = {k: v.detach().to("cpu", copy=True) for k, v in self.net.state_dict().items()}
+            state.stale = 0
         else:
-            stale += 1
-        if budget is not None and time.perf_counter() - start > budget:
-            result.stopped = "time"
-            break
-        if stale >= config.patience:
-            result.stopped = "early"
-            break
-    if best_state is not None:
-        net.load_state_dict(best_state)
-    net.eval()
-    result.seconds = time.perf_counter() - start
-    if out is not None:
-        save_checkpoint(out, net, result.meta(config, windows))
-    return result
+            state.stale += 1
+
+
+class _Objective(torch.nn.Module):
+    """The summed loss of a batch as a module's forward: what DistributedDataParallel wraps."""
+
+    def __init__(self, net: IntentNet | UnifiedNet) -> None:
+        super().__init__()
+        self.net = net
+
+    def forward(self, b: dict[str, Tensor]) -> tuple[Tensor, Tensor, int]:
+        return batch_loss(self.net, b)
+
+
+def _parallel(net: IntentNet | UnifiedNet, dist: Dist) -> DistributedDataParallel | None:
+    """``net``'s loss wrapped for data-parallel training, or None in one process."""
+    if not dist.parallel:
+        return None
+    return DistributedDataParallel(
+        _Objective(net),
+        device_ids=[dist.device] if dist.device.type == "cuda" else None,
+        forward_sync_buffers=False,  # the only buffers are constant positional encodings
+        # A unified batch slice may hold no window of one phase, leaving that branch without gradient.
+        # The relational ablation without the goal prior leaves that layer unused.
+        find_unused_parameters=isinstance(net, UnifiedNet) or not net.args.goal_prior,
+    )
 
 
 def _lr(config: TrainConfig, progress: float) -> float:
@@ -352,20 +473,30 @@ def _lr(config: TrainConfig, progress: float) -> float:
     return config.lr * (0.02 + 0.98 * 0.5 * (1 + math.cos(math.pi * q)))
 
 
-@torch.no_grad()
 def evaluate_loss(
-    net: IntentNet | UnifiedNet, tensors: _Tensors, idx: Tensor, batch: int = 50
+    net: IntentNet | UnifiedNet, tensors: Tensors, idx: Tensor, batch: int = 50
 ) -> tuple[float, float]:
     """Mean cross-entropy and Top-1 accuracy on ``idx`` (no augmentation, float32)."""
     if len(idx) == 0:
         return math.nan, math.nan
+    total, correct = _eval_sums(net, tensors, idx, batch)
+    return total / len(idx), correct / len(idx)
+
+
+@torch.no_grad()
+def _eval_sums(
+    net: IntentNet | UnifiedNet, tensors: Tensors, idx: Tensor, batch: int = 50
+) -> tuple[float, int]:
+    """Summed cross-entropy and number of correct Top-1 predictions on ``idx``, on the net's device."""
     net.eval()
+    device = next(net.parameters()).device
     total, correct = 0.0, 0
     for s in range(0, len(idx), batch):
-        loss, right, _ = _loss(net, tensors.batch(idx[s : s + batch], None, None))
+        b = {k: v.to(device) for k, v in tensors.batch(idx[s : s + batch], None, None).items()}
+        loss, right, _ = batch_loss(net, b)
         total += float(loss)
         correct += int(right)
-    return total / len(idx), correct / len(idx)
+    return total, correct
 
 
 @torch.no_grad()
@@ -380,7 +511,7 @@ def predict(
     net.eval()
     view = PhaseView(net, target)
     idx = np.flatnonzero(rows) if rows is not None else np.arange(len(windows))
-    tensors = _Tensors(windows)
+    tensors = Tensors(windows)
     ent, mask = (
         (tensors.objects, tensors.object_mask) if target == "object" else (tensors.slots, tensors.slot_mask)
     )

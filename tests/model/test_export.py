@@ -38,7 +38,8 @@ def small_net(kind: str, target: Target, seed: int = 0) -> IntentNet | UnifiedNe
     return UnifiedNet(ModelArgs(kind="unified", target=None, **SMALL))
 
 
-pytestmark = pytest.mark.usefixtures("one_torch_thread")
+# Four dynamo exports in one module fixture: a loaded 2-core machine needs more than the default 120 s.
+pytestmark = [pytest.mark.usefixtures("one_torch_thread"), pytest.mark.timeout(600)]
 
 
 @pytest.fixture(scope="module")
