@@ -4,7 +4,7 @@ VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 
-.PHONY: demo test test-all lint docs bench weights eval study clean
+.PHONY: demo test test-all lint docs bench weights heldout eval study clean
 
 $(STAMP): pyproject.toml
 	@test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
@@ -39,20 +39,51 @@ bench: $(STAMP)
 	$(BIN)/python bench/controller.py
 	$(BIN)/python bench/servo.py
 
-# The paper-sized synthetic dataset (about 20 s) and the shipped weights (two models, 12 min each).
-DATA := data/paper
+# Datasets: the paper-sized one (p1-p5, 60 Hz; LOSO), the broad training mix, a validation set for
+# the controller thresholds and the held-out test sets (docs/data.md). Seeds never overlap.
+GEN   := $(BIN)/ahead dataset generate --trials 5
+DATA  := data/paper
+BROAD := data/broad
+VAL   := data/val
+TEST  := data/test
 $(DATA)/dataset.json: | $(STAMP)
-	$(BIN)/ahead dataset generate --participants 5 --scenes 40 --trials 5 --seed 0 --out $(DATA)
+	$(GEN) --participants 5 --scenes 40 --seed 0 --out $(DATA)
+$(BROAD)/dataset.json: | $(STAMP)
+	$(GEN) --participants broad:1-96 --scenes 7 --mix broad --seed 11 --out $(BROAD)
+$(VAL)/dataset.json: | $(STAMP)
+	$(GEN) --participants broad:6001-6008 --scenes 6 --mix broad --seed 6000 --out $(VAL)
+$(TEST)/heldout/dataset.json: | $(STAMP)
+	$(GEN) --participants broad:5001-5008 --scenes 6 --mix broad --seed 5000 --out $(TEST)/heldout
+	$(GEN) --participants random:5101-5108 --scenes 6 --seed 5100 --out $(TEST)/others
+	$(GEN) --participants random:5201-5206 --scenes 6 --seed 5200 --rate 90 --out $(TEST)/rate90
+	$(GEN) --participants random:5201-5206 --scenes 6 --seed 5200 --rate 20 --out $(TEST)/rate20
+	$(GEN) --participants random:5301-5306 --scenes 3 --seed 5300 --layout box --out $(TEST)/dense-box
+	$(GEN) --participants random:5311-5316 --scenes 3 --seed 5310 --layout tray --out $(TEST)/dense-tray
+	$(GEN) --participants random:5321-5326 --scenes 3 --seed 5320 --layout shelf --out $(TEST)/dense-shelf
+	$(GEN) --participants random:5401-5406 --scenes 6 --seed 5400 --rigid-hand --out $(TEST)/rigid
 
-weights: $(STAMP) $(DATA)/dataset.json
-	$(BIN)/ahead train --model decoupled-object --dataset $(DATA) --out weights/ahead-object.pt --set max_minutes=12
-	$(BIN)/ahead train --model decoupled-slot --dataset $(DATA) --out weights/ahead-slot.pt --set max_minutes=12
+# The shipped models (weights/README.md): the goal baseline's parameters, then the relational object
+# and slot models on the broad mix (30 min each at most, side by side on two cores; resumable with
+# `ahead train ... --resume weights/ahead-object.resume.pt`), calibrated, exported.
+weights: $(STAMP) $(BROAD)/dataset.json
+	$(BIN)/ahead goal fit --dataset $(BROAD) --out weights/goal.json
+	$(BIN)/ahead train --model relational-object --config configs/train-relational.yaml --out weights/ahead-object.pt & \
+	$(BIN)/ahead train --model relational-slot --config configs/train-relational.yaml --out weights/ahead-slot.pt; wait
 	$(BIN)/ahead export weights/ahead-object.pt --out weights/ahead-object.onnx
 	$(BIN)/ahead export weights/ahead-slot.pt --out weights/ahead-slot.onnx
 
-# Table II on our data: 5-fold leave-one-subject-out, thresholds written into the service config.
+# Every held-out set, Nearest / goal / the paper's model / the shipped one; thresholds from the
+# validation set into the service config (bench/results/heldout/report.md).
+SETS := $(foreach s,heldout others rate90 rate20 dense-box dense-tray dense-shelf rigid,--set $(s)=$(TEST)/$(s))
+heldout: $(STAMP) $(VAL)/dataset.json $(TEST)/heldout/dataset.json
+	$(BIN)/ahead heldout --set val=$(VAL) $(SETS) --dense dense-box,dense-tray,dense-shelf \
+		--learned paper=weights/paper-object.pt,weights/paper-slot.pt \
+		--learned ahead=weights/ahead-object.pt,weights/ahead-slot.pt --primary ahead \
+		--out bench/results/heldout --write-config configs/default.yaml --thresholds-from val
+
+# Table II on our data: 5-fold leave-one-subject-out of p1-p5 (bench/results/eval).
 eval: $(STAMP) $(DATA)/dataset.json
-	$(BIN)/ahead eval --dataset $(DATA) --jobs 2 --out runs/eval --write-config configs/default.yaml
+	$(BIN)/ahead eval --dataset $(DATA) --jobs 2 --out runs/eval
 
 # The simulated user study (IV-B): 15 participants x 4 interfaces, report in bench/results/study.
 study: $(STAMP)

@@ -15,7 +15,7 @@ from typing import Any
 import yaml
 
 from ahead import __version__
-from ahead.errors import AheadError
+from ahead.errors import AheadError, ConfigError
 
 
 def _add_config_flags(p: argparse.ArgumentParser) -> None:
@@ -90,7 +90,7 @@ def _parser() -> argparse.ArgumentParser:
     gen.add_argument(
         "--participants",
         default="5",
-        help="a count (5 = p1..p5; more adds random ones) or names: p1,p3,random:7",
+        help="a count (5 = p1..p5; more adds random ones) or names: p1,p3,random:7, ranges: broad:1-40",
     )
     gen.add_argument("--scenes", type=int, default=40)
     gen.add_argument("--trials", type=int, default=5, help="trials per scene")
@@ -98,6 +98,16 @@ def _parser() -> argparse.ArgumentParser:
     gen.add_argument("--seed", type=int, default=0)
     gen.add_argument("--rate", type=float, default=60.0, help="tracking rate of the synthetic headset, Hz")
     gen.add_argument("--workers", type=int, help="processes (default: one per core)")
+    gen.add_argument(
+        "--mix",
+        choices=["paper", "broad"],
+        default="paper",
+        help="paper: one rate, the paper's layout; broad: every participant x scene draws its own rate "
+        "(20-120 Hz), hand (rigid or tracked), drop bursts and layout (paper, wide, tray, shelf, box)",
+    )
+    gen.add_argument("--layout", choices=["paper", "wide", "tray", "shelf", "box"], help="fix the layout")
+    gen.add_argument("--rigid-hand", action="store_true", help="fingers keep one shape (a held controller)")
+    gen.add_argument("--drop-bursts", type=float, help="bursts of 2-8 dropped frames per second")
     plot = dsub.add_parser("plot", help="top-down paths, speed profiles and head-hand lead of a few trials")
     plot.add_argument("path", type=Path, help="a dataset folder, a folder of recordings, or one recording")
     plot.add_argument("--episodes", type=int, default=6)
@@ -171,6 +181,9 @@ def _parser() -> argparse.ArgumentParser:
     from ahead.model.commands import add_parsers  # train, eval, export (torch is imported when they run)
 
     add_parsers(sub)
+    from ahead.eval import commands as eval_commands  # goal fit, heldout
+
+    eval_commands.add_parsers(sub)
 
     docs = sub.add_parser("protocol-docs", help="write docs/protocol.md and docs/protocol.schema.json")
     docs.add_argument("--out", type=Path, default=Path("docs"))
@@ -283,7 +296,11 @@ def _run(args: argparse.Namespace) -> int:
         )
     if args.command == "collect":
         return asyncio.run(_collect(args))
-    if args.command in ("train", "eval", "export"):
+    if args.command in ("goal", "heldout"):
+        from ahead.eval import commands as eval_commands
+
+        return eval_commands.run(args)
+    if args.command in ("train", "eval", "export", "calibrate"):
         from ahead.model import commands
 
         return commands.run(args)
@@ -298,7 +315,30 @@ def _participants(spec: str) -> list[str]:
     if spec.isdigit():
         n = int(spec)
         return [f"p{k}" for k in range(1, min(n, 5) + 1)] + [f"random:{k}" for k in range(n - 5)]
-    return [p.strip() for p in spec.split(",") if p.strip()]
+    names: list[str] = []
+    for item in (p.strip() for p in spec.split(",")):
+        kind, _, seeds = item.partition(":")
+        lo, dash, hi = seeds.partition("-")
+        if dash and lo.isdigit() and hi.isdigit():  # random:1-40 / broad:1-40, both ends included
+            if int(hi) < int(lo):
+                raise ConfigError(f"--participants {item!r}: write LOW-HIGH with LOW <= HIGH")
+            names += [f"{kind}:{k}" for k in range(int(lo), int(hi) + 1)]
+        elif item:
+            names.append(item)
+    return names
+
+
+def _condition_overrides(args: argparse.Namespace) -> dict[str, object]:
+    fixed: dict[str, object] = {}
+    if args.layout is not None:
+        fixed["layout"] = args.layout
+    if args.rigid_hand:
+        fixed["rigid_hand"] = True
+    if args.drop_bursts is not None:
+        fixed["drop_bursts_per_s"] = args.drop_bursts
+    if args.mix == "broad" and args.rate != 60.0:
+        fixed["rate_hz"] = args.rate
+    return fixed
 
 
 def _dataset(args: argparse.Namespace) -> int:
@@ -316,6 +356,8 @@ def _dataset(args: argparse.Namespace) -> int:
             seed=args.seed,
             rate_hz=args.rate,
             workers=args.workers,
+            mix=args.mix,
+            overrides=_condition_overrides(args),
         )
         eps = manifest["episodes"]
         mean = sum(e["duration_s"] for e in eps) / max(1, len(eps))

@@ -153,6 +153,25 @@ def model_latency(
     return rows
 
 
+def baseline_latency(
+    paths: dict[str, Path], iterations: int, warmup: int, budget_s: float
+) -> dict[str, dict[str, Any]]:
+    """ORT batch-1 forward of the baseline export (the paper's GATv2 model, ``weights/paper-*.onnx``),
+    timed in the same run as the shipped models: the denominator of the speed-up."""
+    from ahead_plugins.intent.learned import AheadConfig, AheadIntent
+
+    from ahead.model.export import example_inputs
+    from ahead.model.net import ModelArgs, build
+    from ahead.plugins import Phase
+
+    out = {}
+    for target in TARGETS:
+        served = AheadIntent(AheadConfig(object_model=paths["object"], slot_model=paths["slot"], threads=1))
+        inputs = (a[0] for a in example_inputs(build(ModelArgs(target=target)), target, batch=1))
+        out[target] = timed(partial(served.models[Phase(target)], *inputs), iterations, warmup, budget_s)
+    return out
+
+
 def pipeline_latency(paths: dict[str, Path], seconds: float) -> dict[str, Any]:
     """Resampler.push + HeadCentric + AheadIntent.predict per frame of a scripted stream, 60 Hz."""
     from ahead_plugins.intent.learned import AheadConfig, AheadIntent
@@ -209,6 +228,8 @@ def main() -> int:
     ap.add_argument(
         "--checkpoint-dir", type=Path, help="export the *.pt checkpoints here if the .onnx are absent"
     )
+    ap.add_argument("--baseline-object-model", type=Path, default=ROOT / "weights" / "paper-object.onnx")
+    ap.add_argument("--baseline-slot-model", type=Path, default=ROOT / "weights" / "paper-slot.onnx")
     ap.add_argument("--iterations", type=int, default=2000, help="timed forward passes per configuration")
     ap.add_argument("--warmup", type=int, default=100)
     ap.add_argument("--budget", type=float, default=20.0, help="seconds at most per configuration")
@@ -224,6 +245,14 @@ def main() -> int:
         paths, source = models_from(args, Path(tmp))
         print(f"models: {source}")
         rows = model_latency(paths, args.iterations, args.warmup, args.budget)
+        base_paths = {"object": args.baseline_object_model, "slot": args.baseline_slot_model}
+        baseline = None
+        if all(p.is_file() for p in base_paths.values()):
+            baseline = baseline_latency(base_paths, args.iterations, args.warmup, args.budget)
+            for r in rows:
+                b = baseline[r["target"]]
+                r["baseline_ort_1t"] = b
+                r["baseline_over_ort_p50_1t"] = round(b["p50_ms"] / r["ort_1t"]["p50_ms"], 2)
         pipe = pipeline_latency(paths, args.stream_seconds)
     load_after = os.getloadavg()
 
@@ -241,6 +270,7 @@ def main() -> int:
             "load_average_1m_before_after": [round(load_before[0], 2), round(load_after[0], 2)],
         },
         "models": source,
+        "baseline": None if baseline is None else {k: str(v) for k, v in base_paths.items()},
         "iterations": args.iterations,
         "warmup": args.warmup,
         "forward": rows,
@@ -267,6 +297,12 @@ def main() -> int:
             f"{'':>7} torch/ORT p50: {r['torch_over_ort_p50_1t']:.2f}x on 1 thread, "
             f"{r['torch_over_ort_p50_2t']:.2f}x on 2"
         )
+        if "baseline_ort_1t" in r:
+            b = r["baseline_ort_1t"]
+            print(
+                f"{'':>7} baseline (paper GATv2 export) ORT 1t p50 {b['p50_ms']:.3f} ms: "
+                f"{r['baseline_over_ort_p50_1t']:.2f}x the shipped model's"
+            )
     print(
         f"\nper-frame path (push + head-centric + predict), {pipe['measured_after_first_second']} frames: "
         f"p50 {pipe['p50_ms']:.3f} ms, p90 {pipe['p90_ms']:.3f} ms, p99 {pipe['p99_ms']:.3f} ms, "

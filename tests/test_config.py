@@ -37,7 +37,7 @@ def test_overrides_win_over_the_file() -> None:
 def test_plugin_blocks_are_validated_by_the_plugin() -> None:
     with pytest.raises(
         ConfigError,
-        match=r"intent\.type: unknown intent plugin 'magic'; available: ahead, dwell, nearest, ui",
+        match=r"intent\.type: unknown intent plugin 'magic'; available: ahead, dwell, goal, nearest, ui",
     ):
         load_config(None, {"intent": {"type": "magic"}})
     with pytest.raises(ConfigError, match=r"intent\.radius: Extra inputs"):

@@ -18,7 +18,8 @@ def test_shipped_models_carry_their_provenance() -> None:
     for target in ("object", "slot"):
         meta = {p.key: p.value for p in onnx.load(ROOT / "weights" / f"ahead-{target}.onnx").metadata_props}
         assert meta["ahead.target"] == target
-        assert meta["ahead.participants"] == "p1,p2,p3,p4,p5"
+        assert meta["ahead.participants"] == ",".join(sorted(f"broad:{k}" for k in range(1, 97)))
+        assert "relational" in meta["ahead.model_args"]
 
 
 async def test_default_service_predicts_the_reached_object_and_slot(

@@ -27,7 +27,8 @@ from ahead.eval.metrics import PhaseMetrics, phase_metrics
 from ahead.eval.report import plot_curves, summary, table_markdown, thresholds
 from ahead.model.net import Target
 
-METHODS = ("nearest", "unified", "decoupled")
+METHODS = ("nearest", "goal", "unified", "decoupled", "relational")
+ANALYTIC = ("nearest", "goal")  # no network to train; goal's few parameters are fitted per fold
 TARGETS: tuple[Target, ...] = ("object", "slot")
 PROTOCOL_STRIDE = 5
 
@@ -112,7 +113,7 @@ def run_loso(
             else:
                 probs[method][t] = np.full((int(rows[t].sum()), windows.objects.shape[1]), np.nan, np.float32)
     started = time.perf_counter()
-    learned = [m for m in methods if m != "nearest"]
+    learned = [m for m in methods if m not in ANALYTIC]
     if jobs > 1 and learned:
         # Each spec is stored with threads=1 by the workers: evaluate with the same settings.
         base = base.model_copy(update={"threads": 1})
@@ -127,6 +128,16 @@ def run_loso(
             if method == "nearest":
                 continue
             log(f"fold {k + 1}/{len(participants)} (held out {held_out}): {method}")
+            if method == "goal":  # fitted on the four training participants only
+                from ahead.eval.goalfit import fit_goal, goal_probs
+
+                model = fit_goal(windows, exclude=[held_out])
+                for t in TARGETS:
+                    held = windows.participant[rows[t]] == held_out
+                    probs[method][t][held] = goal_probs(
+                        windows, t, rows[t] & (windows.participant == held_out), model
+                    )
+                continue
             for t, p in _fold_predictions(windows, method, held_out, base, out, progress, log).items():
                 held = windows.participant[rows[t]] == held_out
                 probs[method][t][held] = p
@@ -135,7 +146,7 @@ def run_loso(
         m: {t: score(windows, t, rows[t], probs[m][t], rank) for t in TARGETS} for m in methods
     }
     per_fold = _per_fold(windows, rows, probs, rank, participants)
-    chosen = "decoupled" if "decoupled" in results else methods[-1]
+    chosen = next((m for m in ("relational", "decoupled") if m in results), methods[-1])
     limits = thresholds(results[chosen])
     report = _write_report(out, results, per_fold, limits, chosen, base, windows)
     return EvalResult(results, per_fold, limits, report)
@@ -155,8 +166,9 @@ def _fold_specs(method: str, held_out: str, base: Any, out: Path) -> list[_Spec]
     if method == "unified":
         models = [(base.model.model_copy(update={"kind": "unified", "target": None}), TARGETS, method)]
     else:
+        kind = "relational" if method == "relational" else "decoupled"
         models = [
-            (base.model.model_copy(update={"kind": "decoupled", "target": t}), (t,), f"{method}-{t}")
+            (base.model.model_copy(update={"kind": kind, "target": t}), (t,), f"{method}-{t}")
             for t in TARGETS
         ]
     return [

@@ -22,14 +22,34 @@ MODELS: dict[str, dict[str, Any]] = {
     "decoupled-object": {"kind": "decoupled", "target": "object"},
     "decoupled-slot": {"kind": "decoupled", "target": "slot"},
     "unified": {"kind": "unified", "target": None},
+    "relational-object": {"kind": "relational", "target": "object"},
+    "relational-slot": {"kind": "relational", "target": "slot"},
 }
 
 
 def add_parsers(sub: Any) -> None:
     """Register the three commands on the ``ahead`` sub-parser."""
-    train = sub.add_parser("train", help="train an intent model on a dataset's windows")
+    train = sub.add_parser(
+        "train",
+        help="train an intent model on a dataset's windows",
+        description="Train an intent model. The run keeps OUT's resume file (runs/m.pt: runs/m.resume.pt) "
+        "up to date every checkpoint_minutes and at every epoch's end; --resume continues it, and "
+        "max_minutes counts the training time of every sitting (resume with a larger --set "
+        "max_minutes=... to train on). Data-parallel: torchrun --nproc-per-node N -m ahead train ... "
+        "(gloo on CPUs, NCCL on one GPU per process).",
+    )
     train.add_argument("--model", choices=sorted(MODELS), default="decoupled-object")
-    train.add_argument("--out", type=Path, required=True, help="checkpoint to write (.pt)")
+    train.add_argument(
+        "--out", type=Path, required=True, help="checkpoint to write (.pt); its resume file goes beside it"
+    )
+    train.add_argument(
+        "--resume",
+        type=Path,
+        metavar="RESUME",
+        help="continue the run of this resume file (e.g. runs/m.resume.pt), with the first sitting's "
+        "--model, --dataset, --config and --set; epochs, max_minutes, max_steps, patience and how it "
+        "computes (device, threads, micro_batch, bf16, checkpoint_minutes) may change",
+    )
     _common(train)
     train.add_argument("--exclude", default="", help="participants to leave out, e.g. p1,p2")
 
@@ -46,6 +66,13 @@ def add_parsers(sub: Any) -> None:
         help="write the controller thresholds (d_top1, d_top3) into this service config",
     )
     _common(ev)
+
+    cal = sub.add_parser(
+        "calibrate", help="fit a per-phase checkpoint's temperature on its run's validation windows"
+    )
+    cal.add_argument("checkpoint", type=Path)
+    cal.add_argument("--dataset", type=Path, required=True, help="the dataset the checkpoint trained on")
+    cal.add_argument("--out", type=Path, required=True, help="calibrated checkpoint to write (.pt)")
 
     export = sub.add_parser("export", help="write a checkpoint as a single-file ONNX model")
     export.add_argument("checkpoint", type=Path)
@@ -99,18 +126,42 @@ def _windows(dataset: Path, config: Any, progress: bool) -> Any:
     )
 
 
-def run(args: argparse.Namespace) -> int:
-    if args.command == "train":
-        from ahead.model.train import train
+def _train(args: argparse.Namespace) -> int:
+    from ahead.model.checkpoint import CheckpointError
+    from ahead.model.distributed import launch, main_first
+    from ahead.model.resume import resume_path
+    from ahead.model.train import train
 
-        config, dataset = _load(args, MODELS[args.model])
-        windows = _windows(dataset, config, not args.no_progress)
-        result = train(config, windows, out=args.out, progress=not args.no_progress)
+    config, dataset = _load(args, MODELS[args.model])
+    if args.resume is not None and not args.resume.exists():
+        raise CheckpointError(
+            f"--resume {args.resume} does not exist; `ahead train --out M.pt` keeps M.resume.pt beside M.pt"
+        )
+    state = resume_path(args.out)
+    with launch(config.device) as dist:
+        progress = not args.no_progress and dist.main
+        with main_first(dist):  # rank 0 builds the window cache, the others read it
+            windows = _windows(dataset, config, progress)
+        result = train(
+            config,
+            windows,
+            out=args.out,
+            checkpoint_to=state,
+            resume_from=args.resume,
+            dist=dist,
+            progress=progress,
+        )
+    if dist.main:
         print(
             f"wrote {args.out}: best epoch {result.best_epoch}, validation top-1 {result.best_val_top1:.3f}, "
-            f"{result.seconds / 60:.1f} min ({result.stopped})"
+            f"{result.seconds / 60:.1f} min ({result.stopped}); continue with --resume {state}"
         )
-        return 0
+    return 0
+
+
+def run(args: argparse.Namespace) -> int:
+    if args.command == "train":
+        return _train(args)
     if args.command == "eval":
         from ahead.eval.loso import METHODS, run_loso
 
@@ -137,6 +188,23 @@ def run(args: argparse.Namespace) -> int:
                 args.write_config, evaluation.thresholds, source=str(args.out / "thresholds.json")
             )
             print(f"thresholds written to {args.write_config}: {json.dumps(evaluation.thresholds)}")
+        return 0
+    if args.command == "calibrate":
+        from ahead.model.calibrate import calibrate
+        from ahead.model.checkpoint import load_checkpoint, save_checkpoint
+        from ahead.model.net import IntentNet
+        from ahead.model.train import TrainConfig
+
+        net, meta = load_checkpoint(args.checkpoint)
+        if not isinstance(net, IntentNet):
+            raise ConfigError(f"{args.checkpoint} is a unified model: calibrate the per-phase models only")
+        if "calibration" in meta:
+            raise ConfigError(f"{args.checkpoint} is calibrated already ({meta['calibration']})")
+        config = TrainConfig.model_validate(meta["train"])
+        windows = _windows(args.dataset, config, True)
+        meta["calibration"] = calibrate(net, config, windows)
+        save_checkpoint(args.out, net, meta)
+        print(f"wrote {args.out}: {json.dumps(meta['calibration'])}")
         return 0
     if args.command == "export":
         from ahead.model.checkpoint import load_checkpoint

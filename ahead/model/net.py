@@ -27,7 +27,11 @@ class ModelArgs(BaseModel):
     """Everything needed to rebuild a model; stored in every checkpoint. Defaults are the paper's."""
 
     model_config = ConfigDict(extra="forbid", frozen=True)
-    kind: Literal["decoupled", "unified"] = "decoupled"
+    kind: Literal["decoupled", "unified", "relational"] = Field(
+        default="decoupled",
+        description="decoupled/unified: the paper's networks; relational: the candidate-relative variant "
+        "(ahead/model/relational.py), one model per phase like decoupled",
+    )
     target: Target | None = Field(default="object", description="decoupled only: what it predicts")
     dim: int = Field(default=128, description="D, feature size of every block")
     heads: int = Field(default=4, description="attention heads (GATv2 and fusion)")
@@ -44,6 +48,9 @@ class ModelArgs(BaseModel):
     )
     frames: int = 30
     max_entities: int = MAX_ENTITIES
+    relational_layers: int = Field(default=2, ge=0, description="relational: candidate self-attention layers")
+    keyframes: int = Field(default=6, ge=2, le=30, description="relational: key frames of the window")
+    goal_prior: bool = Field(default=True, description="relational: add the linear goal-feature logit")
 
 
 class HandEncoder(nn.Module):
@@ -111,17 +118,39 @@ class Branch(nn.Module):
 
 
 class IntentNet(nn.Module):
-    """A phase-specific model: logits over objects (pre-grasp) or slots (post-grasp)."""
+    """A phase-specific model: logits over objects (pre-grasp) or slots (post-grasp).
+
+    ``kind="decoupled"`` is the paper's network (A)-(E); ``kind="relational"`` the candidate-relative
+    variant of :mod:`ahead.model.relational`, with the same inputs and outputs.
+    """
 
     def __init__(self, args: ModelArgs) -> None:
         super().__init__()
-        if args.kind != "decoupled" or args.target is None:
-            raise ValueError("IntentNet is the decoupled model: kind='decoupled' and a target")
+        if args.kind not in ("decoupled", "relational") or args.target is None:
+            raise ValueError("IntentNet is a per-phase model: kind='decoupled' or 'relational', and a target")
         self.args = args
-        self.hand = HandEncoder(args)
-        self.branch = Branch(args, ENTITY_DIM[args.target])
+        if args.kind == "relational":
+            from ahead.model.relational import RelationalCore
+
+            self.core = RelationalCore(
+                ENTITY_DIM[args.target],
+                frames=args.frames,
+                dim=args.dim,
+                heads=args.heads,
+                hidden=args.hidden,
+                dropout=args.dropout,
+                layers=args.relational_layers,
+                keys=args.keyframes,
+                position_scale=args.position_scale,
+                goal_prior=args.goal_prior,
+            )
+        else:
+            self.hand = HandEncoder(args)
+            self.branch = Branch(args, ENTITY_DIM[args.target])
 
     def forward(self, hand: Tensor, head: Tensor, entities: Tensor, mask: Tensor) -> Tensor:
+        if self.args.kind == "relational":
+            return self.core(hand, head, entities, mask).masked_fill(~mask, MASKED)
         return self.branch(self.hand(hand, head), entities, mask)
 
 
@@ -169,4 +198,4 @@ class PhaseView(nn.Module):
 
 
 def build(args: ModelArgs) -> IntentNet | UnifiedNet:
-    return IntentNet(args) if args.kind == "decoupled" else UnifiedNet(args)
+    return UnifiedNet(args) if args.kind == "unified" else IntentNet(args)

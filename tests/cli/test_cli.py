@@ -38,7 +38,7 @@ def test_serve_without_a_reachable_robot_is_a_clear_error(capsys: pytest.Capture
 
 def test_unknown_intent_lists_the_known(capsys: pytest.CaptureFixture[str]) -> None:
     assert main(["serve", "--intent", "psychic"]) == 2
-    assert "available: ahead, dwell, nearest, ui" in capsys.readouterr().err
+    assert "available: ahead, dwell, goal, nearest, ui" in capsys.readouterr().err
 
 
 def test_bad_set_flag(capsys: pytest.CaptureFixture[str]) -> None:

@@ -87,7 +87,7 @@ def with_masks(f: Features, objects: int, slots: int) -> Features:
 
 
 def test_predict_matches_the_torch_model_in_each_phase(models: Models, windows: list[Features]) -> None:
-    plugin = plugin_for(models)
+    plugin = plugin_for(models, smooth_s=0.0)
     for f in windows:
         for phase in Phase:
             probs = plugin.predict(f, phase)
@@ -193,3 +193,23 @@ def test_found_through_the_registry(models: Models) -> None:
     defaults = AheadConfig()
     assert defaults.object_model == Path("weights/ahead-object.onnx")
     assert defaults.slot_model == Path("weights/ahead-slot.onnx")
+
+
+def test_smoothing_averages_log_probabilities_over_time_and_restarts(
+    models: Models, windows: list[Features]
+) -> None:
+    raw, smooth = plugin_for(models, smooth_s=0.0), plugin_for(models, smooth_s=0.2)
+    a, b = windows[0], windows[-1]
+    # the first frame of a phase is the model's own answer
+    assert np.allclose(smooth.predict(a, Phase.OBJECT), raw.predict(a, Phase.OBJECT))
+    later = Features(**{**vars(b), "t": a.t + 0.05})
+    mixed = smooth.predict(later, Phase.OBJECT)
+    keep = np.exp(-0.05 / 0.2)
+    want = np.exp(
+        keep * np.log(raw.predict(a, Phase.OBJECT)) + (1 - keep) * np.log(raw.predict(b, Phase.OBJECT))
+    )
+    assert np.allclose(mixed, want / want.sum(), atol=1e-9)
+    # a new phase, or a new scene, starts afresh
+    assert np.allclose(smooth.predict(later, Phase.SLOT), raw.predict(later, Phase.SLOT))
+    smooth.set_scene(load_scene(TABLETOP))
+    assert np.allclose(smooth.predict(later, Phase.OBJECT), raw.predict(later, Phase.OBJECT))

@@ -38,7 +38,7 @@ def test_builtin_nearest_is_found_through_its_entry_point() -> None:
 
 def test_unknown_name_lists_the_known_ones() -> None:
     with pytest.raises(
-        PluginError, match=r"unknown intent plugin 'nope'; available: ahead, dwell, nearest, ui"
+        PluginError, match=r"unknown intent plugin 'nope'; available: ahead, dwell, goal, nearest, ui"
     ):
         INTENT.get("nope")
 

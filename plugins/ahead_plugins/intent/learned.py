@@ -20,7 +20,8 @@ import numpy.typing as npt
 from pydantic import Field
 
 import ahead
-from ahead.core.scene import MAX_ENTITIES, OBJECT_DIM, SLOT_DIM
+from ahead.core.goal import GoalFilter
+from ahead.core.scene import MAX_ENTITIES, OBJECT_DIM, SLOT_DIM, Scene
 from ahead.core.transform import Features
 from ahead.errors import PluginError
 from ahead.plugins import IntentPlugin, Phase, PluginConfig
@@ -44,6 +45,12 @@ class AheadConfig(PluginConfig):
         default=Path("weights/ahead-slot.onnx"), description="ONNX model of the slot (post-grasp) phase"
     )
     threads: int = Field(default=1, ge=1, description="intra-op threads of each onnxruntime session")
+    smooth_s: float = Field(
+        default=0.05,
+        ge=0,
+        description="time constant of the log-probability average over frames (0: none); 0.05 s cut "
+        "the shipped models' Flip about 3x for -0.005 Top-1 on the validation set",
+    )
 
 
 def resolve_model(path: Path, key: str) -> Path:
@@ -178,6 +185,9 @@ class AheadIntent(IntentPlugin):
         super().__init__(config)
         if not isinstance(config, AheadConfig):
             raise PluginError(f"intent plugin 'ahead' needs an AheadConfig, not {type(config).__name__}")
+        # One filter per phase, restarted with the phase and with the scene (ahead.core.goal).
+        self.filters = {p: GoalFilter(config.smooth_s) for p in Phase}
+        self._last_phase: Phase | None = None
         self.models = {
             Phase.OBJECT: _Model(
                 resolve_model(config.object_model, "object_model"),
@@ -210,4 +220,17 @@ class AheadIntent(IntentPlugin):
                 f"intent.{phase.value}_model {model.path} gave probabilities summing to {total}"
             )
         probs /= total
+        if self.filters[phase].tau_s > 0:
+            if phase is not self._last_phase:
+                self.filters[phase].reset()
+                self._last_phase = phase
+            probs = self.filters[phase].update(features.t, np.log(np.maximum(probs, 1e-12)))
         return probs
+
+    def reset(self) -> None:
+        for f in self.filters.values():
+            f.reset()
+        self._last_phase = None
+
+    def set_scene(self, scene: Scene) -> None:
+        self.reset()  # the averaged evidence was about the old candidates

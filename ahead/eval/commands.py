@@ -1,0 +1,112 @@
+"""``ahead goal fit`` and ``ahead heldout``: the goal baseline's fit, and scoring on held-out sets.
+
+``ahead heldout`` takes datasets (``--set NAME=DIR``, repeatable) and predictors: Nearest, the goal
+baseline (``--goal FILE``) and learned models (``--learned NAME=OBJECT.pt,SLOT.pt``, repeatable), and
+writes Table II per set, a summary across sets and the issue's targets for ``--primary``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+from pathlib import Path
+from typing import Any
+
+from ahead.errors import ConfigError
+
+COMMANDS = ("goal", "heldout")
+
+
+def add_parsers(sub: Any) -> None:
+    goal = sub.add_parser("goal", help="the training-free goal baseline: fit its parameters")
+    gsub = goal.add_subparsers(dest="goal_command", required=True, metavar="ACTION")
+    fit = gsub.add_parser("fit", help="fit the weights and filter time constants on a dataset's windows")
+    fit.add_argument("--dataset", type=Path, action="append", required=True, help="repeatable")
+    fit.add_argument("--out", type=Path, default=Path("weights/goal.json"))
+    fit.add_argument("--exclude", default="", help="participants left out, e.g. p1,p2")
+
+    held = sub.add_parser("heldout", help="score fixed predictors on held-out datasets (Table II per set)")
+    held.add_argument("--set", dest="sets", action="append", required=True, metavar="NAME=DIR")
+    held.add_argument("--goal", type=Path, default=Path("weights/goal.json"), help="goal parameters")
+    held.add_argument("--learned", action="append", default=[], metavar="NAME=OBJECT.pt,SLOT.pt")
+    held.add_argument(
+        "--smooth-s",
+        type=float,
+        default=0.05,
+        help="the learned models' average over frames, as the plugin's intent.smooth_s (0: none)",
+    )
+    held.add_argument("--primary", help="the method the targets are checked for (default: first learned)")
+    held.add_argument("--dense", default="", help="comma-separated set names that are dense slot layouts")
+    held.add_argument("--out", type=Path, default=Path("bench/results/heldout"))
+    held.add_argument(
+        "--write-config",
+        type=Path,
+        metavar="YAML",
+        help="write the primary method's controller thresholds (d_top1, d_top3) into this service config",
+    )
+    held.add_argument(
+        "--thresholds-from", metavar="NAME", help="the set the thresholds come from (a validation set)"
+    )
+    held.add_argument("--no-progress", action="store_true")
+
+
+def _windows(path: Path, progress: bool) -> Any:
+    from ahead.data.cache import cached_windows
+
+    return cached_windows(path, frames=30, seconds=0.5, stride=1, max_gap_s=0.1, progress=progress)
+
+
+def _pair(item: str, flag: str) -> tuple[str, str]:
+    name, sep, value = item.partition("=")
+    if not sep or not name or not value:
+        raise ConfigError(f"{flag} {item!r}: write NAME=VALUE")
+    return name, value
+
+
+def run(args: argparse.Namespace) -> int:
+    if args.command == "goal":
+        from ahead.data.windows import WindowSet
+        from ahead.eval.goalfit import fit_goal
+
+        parts = [_windows(d, True) for d in args.dataset]
+        windows = parts[0] if len(parts) == 1 else WindowSet.concat(parts)
+        exclude = [p.strip() for p in args.exclude.split(",") if p.strip()]
+        model = fit_goal(windows, exclude=exclude, source=",".join(map(str, args.dataset)))
+        args.out.parent.mkdir(parents=True, exist_ok=True)
+        model.save(args.out)
+        print(f"wrote {args.out}: object {model.object}, slot {model.slot}")
+        return 0
+    from ahead.eval.heldout import evaluate_sets, goal_predictor, learned_predictor, nearest_predictor
+
+    methods: dict[str, Any] = {"nearest": nearest_predictor, "goal": goal_predictor(args.goal)}
+    for item in args.learned:
+        name, value = _pair(item, "--learned")
+        files = value.split(",")
+        if len(files) != 2:
+            raise ConfigError(f"--learned {item!r}: give the object and the slot checkpoint, comma-separated")
+        methods[name] = learned_predictor({"object": Path(files[0]), "slot": Path(files[1])}, args.smooth_s)
+    sets: dict[str, Any] = {}
+    for item in args.sets:
+        name, value = _pair(item, "--set")
+        sets[name] = _windows(Path(value), not args.no_progress)
+    primary = args.primary or next((m for m in methods if m not in ("nearest", "goal")), "goal")
+    dense = tuple(s.strip() for s in args.dense.split(",") if s.strip())
+    data = evaluate_sets(sets, methods, args.out, primary=primary, dense=dense, progress=not args.no_progress)
+    print((args.out / "report.md").read_text().split("\n## ")[0])
+    missed = {n: [t["target"] for t in e.get("targets", []) if not t["met"]] for n, e in data["sets"].items()}
+    print(json.dumps({"targets missed": missed}, indent=1))
+    print(f"report: {args.out / 'report.md'}")
+    if args.write_config is not None:
+        from ahead.config import write_thresholds
+
+        source = args.thresholds_from or next(iter(sets))
+        if source not in data["sets"]:
+            raise ConfigError(f"--thresholds-from {source!r}: not one of the sets ({', '.join(sets)})")
+        limits = data["sets"][source]["thresholds"]
+        write_thresholds(
+            args.write_config,
+            limits,
+            source=f"{args.out / 'metrics.json'} ({primary} on {source}, ahead heldout)",
+        )
+        print(f"thresholds of {primary} on {source} written to {args.write_config}: {json.dumps(limits)}")
+    return 0
