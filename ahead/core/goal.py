@@ -155,4 +155,33 @@ class GoalFilter:
         return softmax(state)
 
 
-__all__ = ["FEATURES", "GoalFilter", "GoalModel", "GoalParams", "goal_features", "goal_logits", "softmax"]
+class PhaseFilters:
+    """One :class:`GoalFilter` per phase: the evidence restarts whenever the phase changes, and on
+    :meth:`reset` (a new session or scene). What the ``goal`` and ``ahead`` plugins keep per session."""
+
+    def __init__(self, taus_s: dict[str, float]) -> None:
+        self.filters = {phase: GoalFilter(tau) for phase, tau in taus_s.items()}
+        self._last: str | None = None
+
+    def reset(self) -> None:
+        for f in self.filters.values():
+            f.reset()
+        self._last = None
+
+    def update(self, phase: str, t: float, logits: FloatArray) -> FloatArray:
+        if phase != self._last:  # a new phase starts its evidence afresh
+            self.filters[phase].reset()
+            self._last = phase
+        return self.filters[phase].update(t, logits)
+
+
+__all__ = [
+    "FEATURES",
+    "GoalFilter",
+    "GoalModel",
+    "GoalParams",
+    "PhaseFilters",
+    "goal_features",
+    "goal_logits",
+    "softmax",
+]

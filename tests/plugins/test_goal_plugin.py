@@ -69,4 +69,4 @@ def test_a_missing_or_foreign_parameter_file_is_a_clear_error(tmp_path: Path) ->
     with pytest.raises(PluginError, match="not a goal model"):
         GoalIntent(GoalConfig(params=tmp_path / "x.json"))
     GoalModel(object=GoalParams(tau_s=0.0)).save(tmp_path / "ok.json")
-    assert GoalIntent(GoalConfig(params=tmp_path / "ok.json")).filters[Phase.OBJECT].tau_s == 0.0
+    assert GoalIntent(GoalConfig(params=tmp_path / "ok.json")).filters.filters["object"].tau_s == 0.0

@@ -15,7 +15,7 @@ import numpy as np
 import numpy.typing as npt
 from pydantic import Field
 
-from ahead.core.goal import GoalFilter, GoalModel, goal_features, goal_logits
+from ahead.core.goal import GoalModel, PhaseFilters, goal_features, goal_logits
 from ahead.core.scene import Scene
 from ahead.core.transform import Features
 from ahead.errors import PluginError
@@ -44,13 +44,10 @@ class GoalIntent(IntentPlugin):
             self.model = GoalModel.load(path)
         except (ValueError, KeyError, TypeError) as exc:
             raise PluginError(f"intent.params: {exc}") from None
-        self.filters = {p: GoalFilter(self.model.params(p.value).tau_s) for p in Phase}
-        self._last_phase: Phase | None = None
+        self.filters = PhaseFilters({p.value: self.model.params(p.value).tau_s for p in Phase})
 
     def reset(self) -> None:
-        for f in self.filters.values():
-            f.reset()
-        self._last_phase = None
+        self.filters.reset()
 
     def set_scene(self, scene: Scene) -> None:
         self.reset()  # the candidates changed: the filtered evidence was about the old ones
@@ -62,8 +59,5 @@ class GoalIntent(IntentPlugin):
             entities, mask = features.slots, features.slot_mask
         if not mask.any():
             return np.zeros(0)
-        if phase is not self._last_phase:  # a new phase starts its evidence afresh
-            self.filters[phase].reset()
-            self._last_phase = phase
         f = goal_features(features.hand, features.head, entities[mask, :3])
-        return self.filters[phase].update(features.t, goal_logits(f, self.model.params(phase.value)))
+        return self.filters.update(phase.value, features.t, goal_logits(f, self.model.params(phase.value)))

@@ -20,7 +20,7 @@ import numpy.typing as npt
 from pydantic import Field
 
 import ahead
-from ahead.core.goal import GoalFilter
+from ahead.core.goal import PhaseFilters
 from ahead.core.scene import MAX_ENTITIES, OBJECT_DIM, SLOT_DIM, Scene
 from ahead.core.transform import Features
 from ahead.errors import PluginError
@@ -186,8 +186,8 @@ class AheadIntent(IntentPlugin):
         if not isinstance(config, AheadConfig):
             raise PluginError(f"intent plugin 'ahead' needs an AheadConfig, not {type(config).__name__}")
         # One filter per phase, restarted with the phase and with the scene (ahead.core.goal).
-        self.filters = {p: GoalFilter(config.smooth_s) for p in Phase}
-        self._last_phase: Phase | None = None
+        self.smooth_s = config.smooth_s
+        self.filters = PhaseFilters({p.value: config.smooth_s for p in Phase})
         self.models = {
             Phase.OBJECT: _Model(
                 resolve_model(config.object_model, "object_model"),
@@ -220,17 +220,12 @@ class AheadIntent(IntentPlugin):
                 f"intent.{phase.value}_model {model.path} gave probabilities summing to {total}"
             )
         probs /= total
-        if self.filters[phase].tau_s > 0:
-            if phase is not self._last_phase:
-                self.filters[phase].reset()
-                self._last_phase = phase
-            probs = self.filters[phase].update(features.t, np.log(np.maximum(probs, 1e-12)))
+        if self.smooth_s > 0:
+            probs = self.filters.update(phase.value, features.t, np.log(np.maximum(probs, 1e-12)))
         return probs
 
     def reset(self) -> None:
-        for f in self.filters.values():
-            f.reset()
-        self._last_phase = None
+        self.filters.reset()
 
     def set_scene(self, scene: Scene) -> None:
         self.reset()  # the averaged evidence was about the old candidates
