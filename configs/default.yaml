@@ -8,10 +8,11 @@ window:
   max_gap_s: 0.1
 scene: scenes/tabletop.yaml
 intent:
-  type: ahead            # the learned model (weights/README.md); `nearest` is the paper's baseline
+  type: ahead            # the learned model (weights/README.md); `goal` needs no weights; `nearest` is the paper's baseline
   object_model: weights/ahead-object.onnx
   slot_model: weights/ahead-slot.onnx
-  threads: 2             # onnxruntime intra-op threads: two are faster here (bench/results/inference.json)
+  threads: 1             # onnxruntime intra-op threads: the relational models are small, one is faster
+  smooth_s: 0.05         # average of log-probabilities over frames: Flip ~3x lower for -0.005 Top-1
 robot: null              # none: predict intent only; `--robot sim` (MuJoCo UR10e) adds the controller
 controller:              # the preview/commit policy (III-D); distances come from `thresholds`
   latch: 0.65            # a hypothesis is latched above this probability...
