@@ -57,6 +57,12 @@ class Features:
         palm: Float32Array = self.hand[-1, PALM21]
         return palm
 
+    def candidates(self, target: str) -> tuple[Float32Array, BoolArray]:
+        """``(descriptors, mask)`` of the ``"object"`` or ``"slot"`` candidates (a Phase is such a str)."""
+        if target == "object":
+            return self.objects, self.object_mask
+        return self.slots, self.slot_mask
+
 
 def head_anchor(window: Window) -> tuple[FloatArray, FloatArray]:
     """``(R (3, 3), t (3,))``: the world pose of the window's first head frame."""

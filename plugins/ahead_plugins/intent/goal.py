@@ -53,10 +53,7 @@ class GoalIntent(IntentPlugin):
         self.reset()  # the candidates changed: the filtered evidence was about the old ones
 
     def predict(self, features: Features, phase: Phase) -> npt.NDArray[np.float64]:
-        if phase is Phase.OBJECT:
-            entities, mask = features.objects, features.object_mask
-        else:
-            entities, mask = features.slots, features.slot_mask
+        entities, mask = features.candidates(phase)
         if not mask.any():
             return np.zeros(0)
         f = goal_features(features.hand, features.head, entities[mask, :3])

@@ -201,10 +201,7 @@ class AheadIntent(IntentPlugin):
         }
 
     def predict(self, features: Features, phase: Phase) -> npt.NDArray[np.float64]:
-        if phase is Phase.OBJECT:
-            entities, mask = features.objects, features.object_mask
-        else:
-            entities, mask = features.slots, features.slot_mask
+        entities, mask = features.candidates(phase)
         if not mask.any():
             return np.zeros(0)
         model = self.models[phase]

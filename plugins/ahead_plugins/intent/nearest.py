@@ -45,10 +45,7 @@ class NearestIntent(IntentPlugin):
         return self.slot_entry.observe(message) if isinstance(message, Event) else None
 
     def predict(self, features: Features, phase: Phase) -> npt.NDArray[np.float64]:
-        if phase is Phase.OBJECT:
-            entities, mask = features.objects, features.object_mask
-        else:
-            entities, mask = features.slots, features.slot_mask
+        entities, mask = features.candidates(phase)
         # A handful of candidates: plain float arithmetic on the centroids costs less than numpy calls.
         # Squared distances (in double precision, from the float32 features) rank like distances. As
         # with argmin, the first of equally near candidates wins, and a NaN distance wins outright.
