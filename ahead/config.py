@@ -15,10 +15,11 @@ import numpy as np
 import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
 
-from ahead.control.policy import PolicyConfig
+from ahead.control.policy import PhaseThresholds as PhaseThresholds  # re-exported: config's blocks
+from ahead.control.policy import PolicyConfig, ThresholdsConfig
 from ahead.core.frames import Calibration
 from ahead.errors import ConfigError
-from ahead.plugins import INTENT, ROBOT, PluginConfig
+from ahead.plugins import INTENT, INTERFACE, ROBOT, PluginConfig
 
 DEFAULT_CONFIG = Path(__file__).resolve().parent.parent / "configs" / "default.yaml"
 
@@ -87,22 +88,6 @@ class CalibrationConfig(_Strict):
         return Calibration(np.array(self.translation), np.array(self.rotation))
 
 
-class PhaseThresholds(_Strict):
-    """Distances (palm to the Top-1 candidate, metres) at which prediction becomes reliable (III-D.1)."""
-
-    d_top1: float | None = Field(default=None, gt=0, description="identity-reliable: Top-1 accuracy >= 0.8")
-    d_top3: float | None = Field(default=None, gt=0, description="neighbour-reliable: Top-3 accuracy >= 0.8")
-
-
-class ThresholdsConfig(_Strict):
-    """Written by ``ahead eval --write-config`` from the leave-one-subject-out curves; read by the
-    preview/commit controller. ``None`` means the model never reached 0.8 for that phase."""
-
-    object: PhaseThresholds = Field(default_factory=PhaseThresholds)
-    slot: PhaseThresholds = Field(default_factory=PhaseThresholds)
-    source: str | None = Field(default=None, description="the evaluation that produced them")
-
-
 class AheadConfig(_Strict):
     """The whole service configuration (configs/default.yaml documents every block)."""
 
@@ -110,6 +95,11 @@ class AheadConfig(_Strict):
     window: WindowConfig = Field(default_factory=WindowConfig)
     scene: Path | None = Field(default=None, description="scene file (.yaml, .json, or a .mcap recording)")
     intent: dict[str, Any] = Field(default_factory=lambda: {"type": "nearest"})
+    interface: dict[str, Any] = Field(
+        default_factory=lambda: {"type": "headset"},
+        description="what counts as a grasp or a selection and what the robot acts on (the study's "
+        "ui / dwell / follow conditions); headset: its grasp events and the gated controller",
+    )
     robot: dict[str, Any] | None = None
     recording: RecordingConfig = Field(default_factory=RecordingConfig)
     calibration: CalibrationConfig = Field(default_factory=CalibrationConfig)
@@ -118,6 +108,9 @@ class AheadConfig(_Strict):
 
     def intent_config(self) -> PluginConfig:
         return INTENT.config(self.intent, "intent")
+
+    def interface_config(self) -> PluginConfig:
+        return INTERFACE.config(self.interface, "interface")
 
     def robot_config(self) -> PluginConfig | None:
         return None if self.robot is None else ROBOT.config(self.robot, "robot")
@@ -152,6 +145,7 @@ def load_config(path: Path | None = None, overrides: dict[str, Any] | None = Non
     except ValidationError as exc:
         raise ConfigError(_describe(exc, source, bool(overrides))) from None
     config.intent_config()
+    config.interface_config()
     config.robot_config()
     return config
 

@@ -22,7 +22,7 @@ import numpy as np
 from ahead.config import AheadConfig
 from ahead.replay import replay
 from ahead.server import Service
-from ahead.study.run import MOTION, TrialRecord, TwinOperator, finish
+from ahead.study.run import MOTION, TrialRecord, TwinOperator, condition_of, finish
 from ahead.synth.participants import participant
 from ahead.synth.scenes import study_layout
 
@@ -95,9 +95,10 @@ async def run_demo(
         }
     )
     intent = str(config.intent["type"])
+    condition = condition_of(config)  # what the simulated operator does: select in a UI, dwell, or reach
     scene = study_layout()
     print(
-        f"AHEAD demo: intent plugin '{intent}'"
+        f"AHEAD demo: intent model '{intent}', interface '{config.interface.get('type', 'headset')}'"
         + (
             f" ({config.intent.get('object_model')}, {config.intent.get('slot_model')})"
             if intent == "ahead"
@@ -112,9 +113,9 @@ async def run_demo(
             f"{len(scene.slots)} slots; "
             f"simulated operator '{who}', {len(pairs)} trials, speed x{speed:g}"
         )
-        motion = MOTION.get(intent, "natural")
+        motion = MOTION[condition]
         op = TwinOperator(service.url, participant(who), motion, seed=0, speed=0.0 if speed != 1.0 else 1.0)
-        records = await op.run(scene, pairs, intent)
+        records = await op.run(scene, pairs, condition)
         finish(records, service, op.client.received)
         lat = np.array(service.latencies_ns) / 1e3
         received = op.client.received

@@ -113,8 +113,8 @@ async def run(seconds: float, robot: bool, threads: int) -> dict[str, Any]:
             "frame_to_intent_p99_us": pct(intent_us, 99),
         }
         if robot:
-            stage = next(s for s in service.pipeline.stages if s.name == "robot")
-            target_us = np.array(stage.latencies_ns)[skip:] / 1e3  # type: ignore[attr-defined]
+            assert service.arm is not None
+            target_us = np.array(service.arm.latencies_ns)[skip:] / 1e3
             sim = service.robot
             late_ms = np.array(sim.lateness_s)[125:] * 1e3  # type: ignore[union-attr]
             out |= {

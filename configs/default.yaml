@@ -13,11 +13,14 @@ intent:
   slot_model: weights/ahead-slot.onnx
   threads: 1             # onnxruntime intra-op threads: the relational models are small, one is faster
   smooth_s: 0.05         # average of log-probabilities over frames: Flip ~3x lower for -0.005 Top-1
+interface:
+  type: headset          # grasps are the headset's events, the robot previews/commits (III-D); the study's: ui | dwell | follow
 robot: null              # none: predict intent only; `--robot sim` (MuJoCo UR10e) adds the controller
 controller:              # the preview/commit policy (III-D); distances come from `thresholds`
   latch: 0.65            # a hypothesis is latched above this probability...
   switch_s: 0.1          # ...and replaced only after a challenger stays above it this long
   r_nbr: 0.3             # preview neighbourhood: Top-3 nearest within this radius, metres
+  commit_p: 0.95         # ours: a commit also needs the latched target this probable now (docs/controller.md)
 recording:
   enabled: true
   dir: recordings

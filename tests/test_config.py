@@ -37,9 +37,16 @@ def test_overrides_win_over_the_file() -> None:
 def test_plugin_blocks_are_validated_by_the_plugin() -> None:
     with pytest.raises(
         ConfigError,
-        match=r"intent\.type: unknown intent plugin 'magic'; available: ahead, dwell, goal, nearest, ui",
+        match=r"intent\.type: unknown intent plugin 'magic'; available: ahead, goal, nearest",
     ):
         load_config(None, {"intent": {"type": "magic"}})
+    moved = r"intent\.type: 'ui' is not an intent plugin any more: .*interface"
+    with pytest.raises(ConfigError, match=moved):
+        load_config(None, {"intent": {"type": "ui"}})
+    with pytest.raises(ConfigError, match=r"interface\.type: unknown interface plugin 'magic'"):
+        load_config(None, {"interface": {"type": "magic"}})
+    with pytest.raises(ConfigError, match=r"interface\.dwell_s: Input should be greater than 0"):
+        load_config(None, {"interface": {"type": "dwell", "dwell_s": 0}})
     with pytest.raises(ConfigError, match=r"intent\.radius: Extra inputs"):
         load_config(None, {"intent": {"type": "nearest", "radius": 1}})
     with pytest.raises(ConfigError, match=r"robot\.gain: Input should be greater than or equal to 100"):

@@ -1,4 +1,5 @@
-"""The collector as the first pipeline stage, and the writer that turns takes into a dataset."""
+"""The collector ahead of the pipeline (``ahead.pipeline.Collect``), and the writer that turns takes
+into a dataset."""
 
 from __future__ import annotations
 
@@ -16,9 +17,7 @@ from ahead.config import AheadConfig
 from ahead.core.scene import Scene
 from ahead.data.dataset import episode_entry, episode_path, write_manifest
 from ahead.data.episode import TrialInfo, write_episode
-from ahead.pipeline.items import EventIn, FrameIn, SceneChanged, SelectIn, SessionStarted
-from ahead.pipeline.runner import Stage
-from ahead.protocol.messages import Cue, Error, Frame
+from ahead.protocol.messages import Cue, Error, Event, Frame, Select
 
 log = logging.getLogger(__name__)
 
@@ -77,8 +76,8 @@ class EpisodeWriter:
             log.info("episode %s discarded for a redo", rel)
 
 
-class CollectStage(Stage):
-    """Feeds every headset message to the collector; emits cues, scene changes and errors."""
+class CollectStage:
+    """Feeds every headset message to the collector; answers with cues, scene changes and errors."""
 
     name = "collect"
 
@@ -87,37 +86,37 @@ class CollectStage(Stage):
         self.writer = writer
         self.all_done = asyncio.Event()  # set when the last trial has been advanced past
 
-    async def process(self, item: object) -> Sequence[object]:
-        if isinstance(item, SessionStarted):
-            return (item, *self._map(self.collector.start()))
-        if isinstance(item, FrameIn | EventIn | SelectIn):
-            message = (
-                item.frame
-                if isinstance(item, FrameIn)
-                else item.event
-                if isinstance(item, EventIn)
-                else item.select
-            )
-            try:
-                outputs = self.collector.on_message(message)
-            except CollectError as exc:
-                return (item, Error(code="invalid_event", message=str(exc), field="kind"))
-            return (item, *self._map(outputs))
-        return (item,)
+    @property
+    def scene(self) -> Scene:
+        return self.collector.scene
 
-    def _map(self, outputs: Sequence[object]) -> list[object]:
-        mapped: list[object] = []
+    def start(self) -> list[Cue | Scene]:
+        return [o for o in self._map(self.collector.start()) if not isinstance(o, Error)]
+
+    def message(self, message: Frame | Event | Select) -> list[Cue | Scene | Error]:
+        try:
+            outputs = self.collector.on_message(message)
+        except CollectError as exc:  # an input problem: answered, the message still goes on
+            return [Error(code="invalid_event", message=str(exc), field="kind")]
+        return self._map(outputs)
+
+    def _map(self, outputs: Sequence[object]) -> list[Cue | Scene | Error]:
+        mapped: list[Cue | Scene | Error] = []
         for out in outputs:
             if isinstance(out, Finished):
                 self.writer.finished(out)
             elif isinstance(out, Discarded):
                 self.writer.discarded(out)
             elif isinstance(out, SceneStarted):
-                mapped.append(SceneChanged(out.scene))
-            else:
-                if isinstance(out, Cue) and out.state == "done":
+                mapped.append(out.scene)
+            elif isinstance(out, Cue):
+                if out.state == "done":
                     self.all_done.set()
                 mapped.append(out)
+            else:
+                raise TypeError(
+                    f"the collector returned {type(out).__name__}; expected a take, a scene or a cue"
+                )
         return mapped
 
 

@@ -12,25 +12,29 @@ into the slot the held object was released in. Hence a wrong prediction costs ti
 
 ``hold`` stops the arm where it is while tracking is lost (the state is kept and resumed afterwards).
 Every transition carries its reason and comes out as a ``Transition`` (headset-frame target for the
-client, robot-frame goal for the arm). A grasp while holding or a release while not raises
-``ControllerError``: the ingest and the interfaces keep those out, so one getting here is a bug.
+client, robot-frame goal for the arm).
+
+The session's phase, held object, slot entry and scene are not the controller's: it reads them from
+the session state (``ControlView``; the pipeline's ``SessionState``), which the pipeline changes after
+the controller has seen the interaction. The controller owns only its phase policy and the tracking
+hold.
 """
 
 from __future__ import annotations
 
 from collections import deque
 from dataclasses import dataclass, field
-from typing import Literal
+from typing import Literal, Protocol
 
 import numpy as np
 
-from ahead.config import PhaseThresholds, ThresholdsConfig
-from ahead.control.policy import Decision, PhasePolicy, PolicyConfig, State
+from ahead.control.policy import Decision, PhasePolicy, PhaseThresholds, PolicyConfig, State, ThresholdsConfig
 from ahead.control.robot_scene import RobotScene
 from ahead.core.geometry import FloatArray
+from ahead.core.intent import Interaction, Phase, Prediction, SessionView, Steering
+from ahead.core.resampler import HoldReason
 from ahead.errors import ControllerError
 from ahead.motion.goals import Goal, GraspGoal, HoldGoal, HoverGoal, PlaceGoal
-from ahead.plugins import Interaction, Phase, Steering
 
 ControllerState = Literal["idle", "preview", "commit", "grasp", "place", "hold"]
 
@@ -48,25 +52,53 @@ class Transition:
     goal: Goal | None  # robot base frame; None: nothing new for the arm
 
 
+class ControlView(SessionView, Protocol):
+    """What the controller reads of the session (``ahead.pipeline.state.SessionState``)."""
+
+    @property
+    def robot_scene(self) -> RobotScene: ...
+
+
 @dataclass
 class Controller:
-    scene: RobotScene
+    session: ControlView
     thresholds: ThresholdsConfig
     steering: dict[Phase, Steering]
     config: PolicyConfig = field(default_factory=PolicyConfig)
 
     def __post_init__(self) -> None:
-        self.phase = Phase.OBJECT
         self.held = False  # tracking lost: the arm is holding
-        self.holding: str | None = None  # the object the operator grasped
-        self._slot_entry: str | None = None
-        self.policy = self._policy(Phase.OBJECT)
+        self.policy = self._policy(self.session.phase)
         self.transitions: deque[Transition] = deque(maxlen=10_000)  # the latest, for inspection
+
+    @property
+    def phase(self) -> Phase:
+        return self.session.phase
+
+    @property
+    def scene(self) -> RobotScene:
+        return self.session.robot_scene
 
     # ------------------------------------------------------------------ inputs
 
+    def on_prediction(self, p: Prediction) -> list[Transition]:
+        """One frame's prediction: a ready one steps the phase policy, a held one may pause the arm."""
+        if p.phase is not self.phase:
+            raise ControllerError(f"a {p.phase} prediction in the {self.phase} phase")
+        if p.hold is not None:  # no window: a lost hand pauses the arm, a warming-up window does not
+            return (
+                [] if p.hold is HoldReason.WARMING_UP else self.on_hold(p.t, f"hand tracking {p.hold.value}")
+            )
+        assert p.palm is not None
+        return self.on_intent(p.t, p.candidates, p.probs, p.palm, p.selected)
+
     def on_intent(
-        self, t: float, ids: tuple[str, ...], probs: list[float], palm: FloatArray, selected: str | None
+        self,
+        t: float,
+        ids: tuple[str, ...],
+        probs: tuple[float, ...] | list[float],
+        palm: FloatArray,
+        selected: str | None,
     ) -> list[Transition]:
         """A ready intent of the current phase, with the palm (world) of its frame."""
         out = []
@@ -88,18 +120,15 @@ class Controller:
             [Transition(t, self.phase, self.policy.state.value, "hold", None, None, None, reason, pause)]
         )
 
-    def on_slot_entry(self, slot_id: str) -> None:
-        if self.phase is Phase.SLOT:
-            self._slot_entry = slot_id
-
     def on_interaction(self, item: Interaction, palm: FloatArray | None) -> list[Transition]:
+        """A grasp or release, seen before the session state applies it (the pipeline's order)."""
         if item.kind == "grasp":
             return self._log([self._grasp(item)])
         if item.kind == "release":
             return self._log([self._place(item, palm)])
         # abandon (a redone data-collection trial): forget everything, stop the arm.
         previous = self.policy.state.value
-        self.phase, self.holding, self.held, self._slot_entry = Phase.OBJECT, None, False, None
+        self.held = False
         self.policy = self._policy(Phase.OBJECT)
         return self._log(
             [
@@ -112,7 +141,7 @@ class Controller:
     def end_session(self, t: float) -> list[Transition]:
         """The operator went away: hold the arm and start over at the next session."""
         previous = self.policy.state.value
-        self.phase, self.holding, self.held, self._slot_entry = Phase.OBJECT, None, False, None
+        self.held = False
         self.policy = self._policy(Phase.OBJECT)
         return self._log(
             [Transition(t, Phase.OBJECT, previous, "hold", None, None, None, "session ended", HoldGoal())]
@@ -121,8 +150,9 @@ class Controller:
     # ------------------------------------------------------------------ transitions
 
     def _grasp(self, item: Interaction) -> Transition:
-        if self.phase is not Phase.OBJECT or self.holding is not None:
-            raise ControllerError(f"grasp of {item.id!r} while holding {self.holding!r}")
+        holding = self.session.holding
+        if self.phase is not Phase.OBJECT or holding is not None:
+            raise ControllerError(f"grasp of {item.id!r} while holding {holding!r}")
         if item.id is None:
             raise ControllerError("grasp without an object id")
         obj = self.scene.object(item.id)
@@ -131,20 +161,20 @@ class Controller:
         reason = f"operator grasped {item.id}" + (
             f" (robot had committed to {was})" if was not in (None, item.id) and previous == "commit" else ""
         )
-        self.holding, self.phase, self._slot_entry, self.held = item.id, Phase.SLOT, None, False
+        self.held = False
         self.policy = self._policy(Phase.SLOT)
         centroid = self.scene.scene.objects[self.scene.scene.object_ids.index(item.id)].position
         goal = GraspGoal(item.id, obj.centre, obj.size, obj.yaw)
         return Transition(item.t, Phase.OBJECT, previous, "grasp", item.id, centroid, None, reason, goal)
 
     def _place(self, item: Interaction, palm: FloatArray | None) -> Transition:
-        if self.phase is not Phase.SLOT or self.holding is None:
+        if self.phase is not Phase.SLOT or self.session.holding is None:
             raise ControllerError(f"release of {item.id!r} while holding nothing")
         slot_id, why = self._release_slot(item, palm)
         previous = self.policy.state.value
         slot = self.scene.slot(slot_id)
         world = self.scene.scene.slots[self.scene.scene.slot_ids.index(slot_id)].centre
-        self.holding, self.phase, self._slot_entry, self.held = None, Phase.OBJECT, None, False
+        self.held = False
         self.policy = self._policy(Phase.OBJECT)
         goal = PlaceGoal(slot_id, slot.centre, slot.radius)
         return Transition(item.t, Phase.SLOT, previous, "place", slot_id, world, None, why, goal)
@@ -154,8 +184,9 @@ class Controller:
         the palm, the committed slot, or the slot nearest the palm, in that order."""
         if item.slot_id is not None:
             return item.slot_id, f"operator released into {item.slot_id}"
-        if self._slot_entry is not None:
-            return self._slot_entry, f"released after entering {self._slot_entry}"
+        entered = self.session.slot_entry
+        if entered is not None:
+            return entered, f"released after entering {entered}"
         slots = self.scene.scene.slots
         if palm is not None and slots:
             d = [float(np.linalg.norm(np.asarray(palm) - s.centre)) for s in slots]

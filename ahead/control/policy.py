@@ -30,8 +30,8 @@ import numpy as np
 from pydantic import BaseModel, ConfigDict, Field
 
 from ahead.core.geometry import FloatArray
+from ahead.core.intent import Steering
 from ahead.errors import ControllerError
-from ahead.plugins import Steering
 
 
 class State(StrEnum):
@@ -54,6 +54,26 @@ LEGAL: Final = frozenset(
 )
 
 
+class PhaseThresholds(BaseModel):
+    """Distances (palm to the Top-1 candidate, metres) at which prediction becomes reliable (III-D.1)."""
+
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+    d_top1: float | None = Field(default=None, gt=0, description="identity-reliable: Top-1 accuracy >= 0.8")
+    d_top3: float | None = Field(default=None, gt=0, description="neighbour-reliable: Top-3 accuracy >= 0.8")
+
+
+class ThresholdsConfig(BaseModel):
+    """Written by ``ahead eval --write-config`` from the leave-one-subject-out curves; read by the
+    preview/commit controller. ``None`` means the model never reached 0.8 for that phase."""
+
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+    object: PhaseThresholds = Field(default_factory=PhaseThresholds)
+    slot: PhaseThresholds = Field(default_factory=PhaseThresholds)
+    source: str | None = Field(default=None, description="the evaluation that produced them")
+
+
 class PolicyConfig(BaseModel):
     """The controller's constants (III-D); the distance thresholds come from ``thresholds:``."""
 
@@ -67,6 +87,13 @@ class PolicyConfig(BaseModel):
     neighbours: int = Field(default=3, ge=1, description="Top-k nearest candidates (i1 included)")
     leave_s: float = Field(
         default=0.1, ge=0, description="a commit is dropped after the palm stays beyond d_top3 this long"
+    )
+    commit_p: float | None = Field(
+        default=None,
+        gt=0,
+        le=1,
+        description="a commit (or a switch) also needs the latched hypothesis at or above this probability "
+        "in the frame itself (a latch outlives its evidence); none: the paper's rule",
     )
 
 
@@ -168,9 +195,14 @@ class PhasePolicy:
         latched = self.latch.update(t, ids, probs)
         hyp = latched if latched is not None else ids[max(range(len(ids)), key=probs.__getitem__)]
         d1, d3 = self.d_top1, self.d_top3
+        supported = latched is not None and (
+            self.config.commit_p is None
+            or (latched in ids and probs[ids.index(latched)] >= self.config.commit_p)
+        )
         if self.state is State.COMMIT:
             assert self.target_id is not None
-            if latched is not None and latched != self.target_id and d1 is not None:
+            if supported and latched != self.target_id and d1 is not None:
+                assert latched is not None
                 d = self._distance(palm, latched)
                 if d <= d1:
                     return self._go(
@@ -192,7 +224,7 @@ class PhasePolicy:
                 self._away_since = None
             return None
         d = self._distance(palm, hyp)
-        if d1 is not None and latched is not None and self._distance(palm, latched) <= d1:
+        if d1 is not None and supported and latched is not None and self._distance(palm, latched) <= d1:
             return self._go(
                 t, State.COMMIT, latched, f"palm {d:.3f} m from latched {latched} (d_top1 {d1:.3f} m)"
             )

@@ -76,11 +76,34 @@ def quat_multiply(a: npt.ArrayLike, b: npt.ArrayLike) -> FloatArray:
     )
 
 
-def quat_from_axis_angle(axis: npt.ArrayLike, angle: float) -> FloatArray:
+def quat_conjugate(q: npt.ArrayLike) -> FloatArray:
+    """Conjugates ``(..., 4)``: for unit quaternions, the inverse rotations."""
+    out: FloatArray = np.asarray(q, dtype=np.float64) * np.array([-1.0, -1.0, -1.0, 1.0])
+    return out
+
+
+def quat_from_axis_angle(axis: npt.ArrayLike, angle: npt.ArrayLike, *, normalize: bool = True) -> FloatArray:
+    """Quaternions ``(..., 4)`` of rotations by ``angle`` (a scalar or ``(...)``) about one ``axis``.
+
+    ``normalize=False`` uses ``axis`` as given, for one that is unit already: an axis from ``rotate``
+    is unit only to rounding, and normalising it again moves the result's last bits.
+    """
     axis = np.asarray(axis, dtype=np.float64)
-    axis = axis / np.linalg.norm(axis)
+    if normalize:
+        axis = axis / np.linalg.norm(axis)
+    half = 0.5 * np.asarray(angle, dtype=np.float64)[..., None]
+    out: FloatArray = np.concatenate([np.sin(half) * axis, np.cos(half)], axis=-1)
+    return out
+
+
+def quat_from_rotvec(v: npt.ArrayLike) -> FloatArray:
+    """Quaternions ``(..., 4)`` of rotation vectors ``(..., 3)`` (unit axis times angle, radians)."""
+    v = np.asarray(v, dtype=np.float64)
+    angle = np.linalg.norm(v, axis=-1, keepdims=True)
     half = 0.5 * angle
-    return np.array([*(np.sin(half) * axis), np.cos(half)])
+    sinc = np.where(angle > 1e-12, np.sin(half) / np.maximum(angle, 1e-12), 0.5)
+    out: FloatArray = np.concatenate([v * sinc, np.cos(half)], axis=-1)
+    return out
 
 
 def rotate(q: npt.ArrayLike, v: npt.ArrayLike) -> FloatArray:

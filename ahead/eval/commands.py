@@ -1,4 +1,5 @@
-"""``ahead goal fit`` and ``ahead heldout``: the goal baseline's fit, and scoring on held-out sets.
+"""``ahead eval``, ``ahead goal fit`` and ``ahead heldout``: leave-one-subject-out evaluation, the goal
+baseline's fit, and scoring on held-out sets.
 
 ``ahead heldout`` takes datasets (``--set NAME=DIR``, repeatable) and predictors: Nearest, the goal
 baseline (``--goal FILE``) and learned models (``--learned NAME=OBJECT.pt,SLOT.pt``, repeatable), and
@@ -14,7 +15,53 @@ from typing import Any
 
 from ahead.errors import ConfigError
 
-COMMANDS = ("goal", "heldout")
+
+def add_loso(sub: Any) -> None:
+    """Register eval (LOSO: it trains fold models with the training settings of ``ahead train``)."""
+    from ahead.model.commands import common_flags
+
+    ev = sub.add_parser("eval", help="leave-one-subject-out evaluation: Table II, plots, thresholds")
+    ev.add_argument(
+        "--out", type=Path, default=Path("runs/eval"), help="folder for the report and fold models"
+    )
+    ev.add_argument("--methods", default="nearest,unified,decoupled", help="comma-separated subset")
+    ev.add_argument("--jobs", type=int, default=1, help="train fold models in this many processes")
+    ev.add_argument(
+        "--write-config",
+        type=Path,
+        metavar="YAML",
+        help="write the controller thresholds (d_top1, d_top3) into this service config",
+    )
+    common_flags(ev)
+    ev.set_defaults(func=_loso)
+
+
+def _loso(args: argparse.Namespace) -> int:
+    from ahead.eval.loso import METHODS, run_loso
+    from ahead.model.commands import load_train_config, training_windows
+
+    methods = [m.strip() for m in args.methods.split(",") if m.strip()]
+    bad = [m for m in methods if m not in METHODS]
+    if bad:
+        raise ConfigError(f"--methods: unknown {bad}; choose from {', '.join(METHODS)}")
+    config, dataset = load_train_config(args)
+    windows = training_windows(dataset, config, not args.no_progress)
+    evaluation = run_loso(
+        windows,
+        args.out,
+        methods=methods,
+        train_config=config,
+        progress=not args.no_progress,
+        jobs=args.jobs,
+    )
+    print(evaluation.report.read_text().split("## Per held-out")[0])
+    print(f"report: {evaluation.report}")
+    if args.write_config is not None:
+        from ahead.config import write_thresholds
+
+        write_thresholds(args.write_config, evaluation.thresholds, source=str(args.out / "thresholds.json"))
+        print(f"thresholds written to {args.write_config}: {json.dumps(evaluation.thresholds)}")
+    return 0
 
 
 def add_parsers(sub: Any) -> None:
@@ -48,6 +95,8 @@ def add_parsers(sub: Any) -> None:
         "--thresholds-from", metavar="NAME", help="the set the thresholds come from (a validation set)"
     )
     held.add_argument("--no-progress", action="store_true")
+    for p in (goal, held):
+        p.set_defaults(func=run)
 
 
 def _windows(path: Path, progress: bool) -> Any:

@@ -1,4 +1,5 @@
-"""``ahead train``, ``ahead eval`` and ``ahead export``: the offline side of the intent model.
+"""``ahead train``, ``ahead calibrate`` and ``ahead export``: the offline side of the intent model
+(``ahead eval``, which trains fold models, registers in ``ahead.eval.commands``).
 
 Settings come from ``configs/train.yaml`` (a :class:`TrainConfig` plus the dataset), then ``--model``,
 ``--exclude`` and ``--set KEY=VALUE`` overrides, validated as one model so a typo names its key.
@@ -27,8 +28,8 @@ MODELS: dict[str, dict[str, Any]] = {
 }
 
 
-def add_parsers(sub: Any) -> None:
-    """Register the three commands on the ``ahead`` sub-parser."""
+def add_train(sub: Any) -> None:
+    """Register train on the ``ahead`` sub-parser."""
     train = sub.add_parser(
         "train",
         help="train an intent model on a dataset's windows",
@@ -50,23 +51,14 @@ def add_parsers(sub: Any) -> None:
         "--model, --dataset, --config and --set; epochs, max_minutes, max_steps, patience and how it "
         "computes (device, threads, micro_batch, bf16, checkpoint_minutes) may change",
     )
-    _common(train)
+    common_flags(train)
     train.add_argument("--exclude", default="", help="participants to leave out, e.g. p1,p2")
 
-    ev = sub.add_parser("eval", help="leave-one-subject-out evaluation: Table II, plots, thresholds")
-    ev.add_argument(
-        "--out", type=Path, default=Path("runs/eval"), help="folder for the report and fold models"
-    )
-    ev.add_argument("--methods", default="nearest,unified,decoupled", help="comma-separated subset")
-    ev.add_argument("--jobs", type=int, default=1, help="train fold models in this many processes")
-    ev.add_argument(
-        "--write-config",
-        type=Path,
-        metavar="YAML",
-        help="write the controller thresholds (d_top1, d_top3) into this service config",
-    )
-    _common(ev)
+    train.set_defaults(func=run)
 
+
+def add_offline(sub: Any) -> None:
+    """Register calibrate and export (after ``eval``, in ``ahead --help``)."""
     cal = sub.add_parser(
         "calibrate", help="fit a per-phase checkpoint's temperature on its run's validation windows"
     )
@@ -78,9 +70,12 @@ def add_parsers(sub: Any) -> None:
     export.add_argument("checkpoint", type=Path)
     export.add_argument("--out", type=Path, required=True, help=".onnx file")
     export.add_argument("--target", choices=["object", "slot"], help="branch (needed for a unified model)")
+    for p in (cal, export):
+        p.set_defaults(func=run)
 
 
-def _common(p: argparse.ArgumentParser) -> None:
+def common_flags(p: argparse.ArgumentParser) -> None:
+    """The flags of every command that trains: --dataset, --config, --set, --no-progress."""
     p.add_argument("--dataset", type=Path, help="dataset folder (default: the one in the train config)")
     p.add_argument(
         "--config", type=Path, help=f"training settings (default: {TRAIN_CONFIG.relative_to(ROOT)})"
@@ -89,7 +84,8 @@ def _common(p: argparse.ArgumentParser) -> None:
     p.add_argument("--no-progress", action="store_true", help="no progress bars (logs only)")
 
 
-def _load(args: argparse.Namespace, model: dict[str, Any] | None = None) -> tuple[Any, Path]:
+def load_train_config(args: argparse.Namespace, model: dict[str, Any] | None = None) -> tuple[Any, Path]:
+    """The training config of ``args`` (its file, --dataset, --set, --exclude) and the dataset folder."""
     from ahead.config import _set  # the same dotted-key rules as the service config
     from ahead.model.train import TrainConfig
 
@@ -118,7 +114,7 @@ def _load(args: argparse.Namespace, model: dict[str, Any] | None = None) -> tupl
         raise ConfigError(f"training config {source}: {problems}") from None
 
 
-def _windows(dataset: Path, config: Any, progress: bool) -> Any:
+def training_windows(dataset: Path, config: Any, progress: bool) -> Any:
     from ahead.data.cache import cached_windows
 
     return cached_windows(
@@ -132,7 +128,7 @@ def _train(args: argparse.Namespace) -> int:
     from ahead.model.resume import resume_path
     from ahead.model.train import train
 
-    config, dataset = _load(args, MODELS[args.model])
+    config, dataset = load_train_config(args, MODELS[args.model])
     if args.resume is not None and not args.resume.exists():
         raise CheckpointError(
             f"--resume {args.resume} does not exist; `ahead train --out M.pt` keeps M.resume.pt beside M.pt"
@@ -141,7 +137,7 @@ def _train(args: argparse.Namespace) -> int:
     with launch(config.device) as dist:
         progress = not args.no_progress and dist.main
         with main_first(dist):  # rank 0 builds the window cache, the others read it
-            windows = _windows(dataset, config, progress)
+            windows = training_windows(dataset, config, progress)
         result = train(
             config,
             windows,
@@ -162,33 +158,6 @@ def _train(args: argparse.Namespace) -> int:
 def run(args: argparse.Namespace) -> int:
     if args.command == "train":
         return _train(args)
-    if args.command == "eval":
-        from ahead.eval.loso import METHODS, run_loso
-
-        methods = [m.strip() for m in args.methods.split(",") if m.strip()]
-        bad = [m for m in methods if m not in METHODS]
-        if bad:
-            raise ConfigError(f"--methods: unknown {bad}; choose from {', '.join(METHODS)}")
-        config, dataset = _load(args)
-        windows = _windows(dataset, config, not args.no_progress)
-        evaluation = run_loso(
-            windows,
-            args.out,
-            methods=methods,
-            train_config=config,
-            progress=not args.no_progress,
-            jobs=args.jobs,
-        )
-        print(evaluation.report.read_text().split("## Per held-out")[0])
-        print(f"report: {evaluation.report}")
-        if args.write_config is not None:
-            from ahead.config import write_thresholds
-
-            write_thresholds(
-                args.write_config, evaluation.thresholds, source=str(args.out / "thresholds.json")
-            )
-            print(f"thresholds written to {args.write_config}: {json.dumps(evaluation.thresholds)}")
-        return 0
     if args.command == "calibrate":
         from ahead.model.calibrate import calibrate
         from ahead.model.checkpoint import load_checkpoint, save_checkpoint
@@ -201,7 +170,7 @@ def run(args: argparse.Namespace) -> int:
         if "calibration" in meta:
             raise ConfigError(f"{args.checkpoint} is calibrated already ({meta['calibration']})")
         config = TrainConfig.model_validate(meta["train"])
-        windows = _windows(args.dataset, config, True)
+        windows = training_windows(args.dataset, config, True)
         meta["calibration"] = calibrate(net, config, windows)
         save_checkpoint(args.out, net, meta)
         print(f"wrote {args.out}: {json.dumps(meta['calibration'])}")

@@ -1,10 +1,7 @@
-"""The per-frame pipeline: resample -> head-centric transform -> intent -> (robot), as chained
-coroutines connected by bounded queues in one asyncio process.
+"""The session pipeline: typed stages over one session state, from validated client messages to the sink."""
 
-``items`` are the values that flow between stages, ``stages`` the built-in stages (thin wrappers over
-the I/O-free core), ``runner`` the asyncio glue that chains them.
-"""
+from ahead.pipeline.items import Collect, EventIn, FrameIn, SelectIn, Sink
+from ahead.pipeline.runner import Pipeline, StageFailed
+from ahead.pipeline.state import SessionState
 
-from ahead.pipeline.runner import Pipeline, Stage
-
-__all__ = ["Pipeline", "Stage"]
+__all__ = ["Collect", "EventIn", "FrameIn", "Pipeline", "SelectIn", "SessionState", "Sink", "StageFailed"]

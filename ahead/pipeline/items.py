@@ -1,36 +1,22 @@
-"""Values that flow through the pipeline. Every stage passes on what it does not handle.
+"""What enters the pipeline at the edge (ingest) and what leaves it for the sink.
 
-``received_ns`` is the ``time.perf_counter_ns()`` at which the originating message arrived; it rides
-along so the end of the pipeline can measure frame-to-output latency.
+Inputs are the validated client messages with their arrival time; ``received_ns`` is the
+``time.perf_counter_ns()`` at which the message arrived, so the sink can measure frame-to-output
+latency. Outputs are domain values (``Prediction``, ``Transition``, ``ArmState``, ``Scene``); only the
+sink, at the other edge, turns them into protocol messages.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Protocol
 
-from ahead.core.geometry import FloatArray
-from ahead.core.resampler import Hold, Sample, Window
+from ahead.control.controller import Transition
+from ahead.core.intent import Prediction
+from ahead.core.resampler import Sample
 from ahead.core.scene import Scene
-from ahead.core.transform import Features
-from ahead.motion.goals import Goal
-from ahead.plugins.base import Interaction
-from ahead.protocol.messages import Event, Frame, Intent, Select
-
-
-@dataclass(frozen=True, slots=True)
-class SessionStarted:
-    session_id: str
-    mirror: bool  # left-handed operator: mirror into the right-hand convention
-
-
-@dataclass(frozen=True, slots=True)
-class SessionEnded:
-    session_id: str
-
-
-@dataclass(frozen=True, slots=True)
-class SceneChanged:
-    scene: Scene
+from ahead.motion.arm import ArmState
+from ahead.protocol.messages import Cue, Error, Event, Frame, Select
 
 
 @dataclass(frozen=True, slots=True)
@@ -52,44 +38,30 @@ class SelectIn:
     received_ns: int
 
 
-@dataclass(frozen=True, slots=True)
-class WindowReady:
-    window: Window
-    received_ns: int
+ClientIn = FrameIn | EventIn | SelectIn
 
 
-@dataclass(frozen=True, slots=True)
-class WindowHeld:
-    hold: Hold
-    received_ns: int
+class Sink(Protocol):
+    """Where the pipeline's outputs go (the service: the controller's socket, observers, recording)."""
+
+    async def send_prediction(self, p: Prediction, received_ns: int) -> None: ...
+    async def send_transition(self, tr: Transition) -> None: ...
+    async def send_arm(self, state: ArmState, t: float) -> None:
+        """``t``: the headset time the state was measured at."""
+
+    async def send_scene(self, scene: Scene) -> None: ...
+    async def send_cue(self, cue: Cue) -> None: ...
+    async def send_error(self, error: Error) -> None: ...
 
 
-@dataclass(frozen=True, slots=True)
-class FeaturesReady:
-    features: Features
-    palm: FloatArray  # (3,) the newest palm, headset world frame (the controller gates on it)
-    received_ns: int
+class Collect(Protocol):
+    """A data-collection stage ahead of everything (``ahead.collect.stage``): it sees every client
+    message and answers with cues, scene changes and errors."""
 
+    @property
+    def scene(self) -> Scene:
+        """The scene the collection starts with."""
+        ...
 
-@dataclass(frozen=True, slots=True)
-class IntentOut:
-    message: Intent
-    palm: FloatArray | None  # (3,) world palm of the frame; None when the window was not ready
-    received_ns: int
-
-
-@dataclass(frozen=True, slots=True)
-class InteractionIn:
-    """A grasp or release as the interface defines it (``IntentPlugin.observe``)."""
-
-    interaction: Interaction
-    received_ns: int
-
-
-@dataclass(frozen=True, slots=True)
-class GoalOut:
-    """A new goal for the arm from the controller, in the robot base frame."""
-
-    goal: Goal
-    t: float  # headset time of the frame or event behind it
-    received_ns: int
+    def start(self) -> list[Cue | Scene]: ...
+    def message(self, message: Frame | Event | Select) -> list[Cue | Scene | Error]: ...

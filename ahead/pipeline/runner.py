@@ -1,90 +1,247 @@
-"""Chain stages as coroutines: each item runs through every stage in turn, depth-first, to the sink.
+"""The session pipeline: typed stages called in order over one ``SessionState``, outputs to a sink.
 
-``submit`` runs the chain in the caller's task, under a lock that keeps items in order. Awaiting a
-coroutine that does not suspend is a plain call, so a frame goes from the socket reader through every
-stage and out of the socket in one turn of the event loop. Handing it to another task instead costs
-a turn per hop, and a turn (an epoll call) costs tens of microseconds on these machines, against a
-1 ms budget for the whole trip.
+    start_session / end_session / change_scene    explicit calls; they change the session state
+    frame(FrameIn)      resample -> transform -> intent -> controller -> arm; sink: transitions,
+                        then the prediction, then the arm's state when one is due
+    event / select      the interface's grasp or release -> controller -> session state
 
-Stages must not block. One that talks to hardware (a robot driver) keeps its I/O in a task of its own
-and only exchanges the latest values in ``process``. Nothing is dropped: a slow pipeline slows the
-socket reader, and so the client through TCP, instead of silently losing frames. A stage that raises
-loses only the item it was handling; the error is logged with the stage's name and counted.
+Everything for one input runs in the caller's task, under a lock that keeps inputs in order: a frame
+goes from the socket reader through every stage and out of the socket in one turn of the event loop
+(handing it to another task costs a turn per hop, tens of microseconds each, against a 1 ms budget).
+Nothing is dropped: a slow pipeline slows the socket reader, and so the client through TCP.
+
+Input problems are refused at the edge (``ConnectionRules``), so a stage that raises is a bug: the
+pipeline counts it under the stage's name (``errors``), logs it with its traceback, holds the arm and
+raises ``StageFailed``; the ingest then ends the session with a fatal ``internal_error``.
 """
 
 from __future__ import annotations
 
 import asyncio
 import logging
-from abc import ABC, abstractmethod
 from collections.abc import Awaitable, Callable, Sequence
-from typing import ClassVar
+from typing import ParamSpec, TypeVar
+
+from ahead.control.controller import Transition
+from ahead.core.intent import Interaction, Prediction
+from ahead.core.resampler import Hold
+from ahead.core.scene import Scene
+from ahead.errors import AheadError
+from ahead.pipeline.items import Collect, EventIn, FrameIn, SelectIn, Sink
+from ahead.pipeline.stages import (
+    ArmStage,
+    ControlStage,
+    IntentStage,
+    ResampleStage,
+    TransformStage,
+    palm_of,
+)
+from ahead.pipeline.state import SessionState
+from ahead.protocol.messages import Cue, Error, Event, Select
 
 log = logging.getLogger(__name__)
 
-Sink = Callable[[object], Awaitable[None]]
+P = ParamSpec("P")
+R = TypeVar("R")
 
 
-class Stage(ABC):
-    """One step of the pipeline. ``process`` returns the items to pass on (``(item,)`` to forward)."""
+class StageFailed(AheadError):
+    """A stage raised: a bug. The arm holds and the session must end."""
 
-    name: ClassVar[str]
-
-    @abstractmethod
-    async def process(self, item: object) -> Sequence[object]: ...
+    def __init__(self, stage: str, cause: BaseException) -> None:
+        super().__init__(f"stage {stage!r} failed: {type(cause).__name__}: {cause}")
+        self.stage = stage
+        self.cause = cause
 
 
 class Pipeline:
-    def __init__(self, stages: Sequence[Stage], sink: Sink) -> None:
-        if not stages:
-            raise ValueError("a pipeline needs at least one stage")
-        self.stages = list(stages)
-        self._sink = sink
+    def __init__(
+        self,
+        state: SessionState,
+        *,
+        resample: ResampleStage,
+        transform: TransformStage,
+        intent: IntentStage,
+        sink: Sink,
+        control: ControlStage | None = None,
+        arm: ArmStage | None = None,
+        collect: Collect | None = None,
+    ) -> None:
+        if (control is None) != (arm is None):
+            raise ValueError("the controller and the arm go together: give both or neither")
+        self.state = state
+        self.resample, self.transform, self.intent = resample, transform, intent
+        self.control, self.arm, self.collect = control, arm, collect
+        self.sink = sink
         self._lock = asyncio.Lock()
-        self._started = False
-        self.errors: dict[str, int] = {s.name: 0 for s in self.stages}
-        self.errors["sink"] = 0
+        names = ["collect", resample.name, transform.name, intent.name, "session", "sink"]
+        names += [control.name, ArmStage.name] if control is not None else []
+        self.errors: dict[str, int] = dict.fromkeys(names, 0)
+        self.failures: list[StageFailed] = []  # the latest, for `inspect`-style reports and tests
 
-    @property
-    def running(self) -> bool:
-        return self._started
+    # ------------------------------------------------------------------ explicit calls
 
-    def start(self) -> None:
-        if self._started:
-            raise RuntimeError("pipeline already started")
-        self._started = True
-
-    async def submit(self, item: object) -> None:
-        """Run ``item`` through every stage; returns when its outputs have reached the sink."""
-        if not self._started:
-            raise RuntimeError("start() the pipeline before submitting items")
+    async def start_session(self, session_id: str, mirror: bool) -> None:
         async with self._lock:
-            await self._through(item, 0)
+            await self._guarded(self._start, session_id, mirror)
+
+    async def end_session(self) -> None:
+        """The controller left: the arm holds, the state starts over. Runs to the end even when a
+        stage fails on the way (the failure is counted and logged, the arm still holds)."""
+        async with self._lock:
+            try:
+                if self.control is not None:
+                    await self._transitions(self._call(self.control.name, self.control.end))
+            except StageFailed as exc:
+                self._failed(exc)
+            finally:
+                if self.arm is not None:
+                    self._hold()
+                self.state.end()
+
+    async def change_scene(self, scene: Scene) -> None:
+        async with self._lock:
+            await self._guarded(self._scene, scene)
+
+    # ------------------------------------------------------------------ client inputs
+
+    async def frame(self, item: FrameIn) -> None:
+        async with self._lock:
+            await self._guarded(self._frame, item)
+
+    async def event(self, item: EventIn) -> None:
+        async with self._lock:
+            await self._guarded(self._message, item.event)
+
+    async def select(self, item: SelectIn) -> None:
+        async with self._lock:
+            await self._guarded(self._message, item.select)
 
     async def drain(self) -> None:
-        """Wait until the items submitted so far have left the last stage."""
+        """Wait until the inputs submitted so far have been handled."""
         async with self._lock:
             pass
 
-    async def stop(self) -> None:
-        """Let the item in flight finish, then refuse new ones."""
-        await self.drain()
-        self._started = False
+    # ------------------------------------------------------------------ the steps
 
-    async def _through(self, item: object, index: int) -> None:
-        if index == len(self.stages):
-            try:
-                await self._sink(item)
-            except Exception:
-                self.errors["sink"] += 1
-                log.exception("pipeline sink failed on %s", type(item).__name__)
-            return
-        stage = self.stages[index]
-        try:
-            outputs = await stage.process(item)
-        except Exception:
-            self.errors[stage.name] += 1
-            log.exception("stage %r failed on %s; item dropped", stage.name, type(item).__name__)
-            return
+    async def _start(self, session_id: str, mirror: bool) -> None:
+        self.state.start(session_id, mirror)
+        self.resample.reset()
+        self._call(self.intent.name, self.intent.start, self.state)
+        if self.control is not None and self.arm is not None:
+            self.control.restart()
+            self._call(self.arm.name, self.arm.start)
+        if self.collect is not None:
+            await self._collected(self._call("collect", self.collect.start))
+
+    async def _scene(self, scene: Scene) -> None:
+        self.state.set_scene(scene)
+        self._call(self.intent.name, self.intent.start, self.state)
+        if self.control is not None:
+            self.control.restart()
+        await self._sink(self.sink.send_scene, scene)
+
+    async def _frame(self, item: FrameIn) -> None:
+        collected = self._call("collect", self.collect.message, item.frame) if self.collect else []
+        state = self.state
+        window = self._call(self.resample.name, self.resample, item.sample)
+        if isinstance(window, Hold):
+            p = self._call(self.intent.name, self.intent.held, window, state)
+        else:
+            features = self._call(self.transform.name, self.transform, window, state)
+            p = self._call(self.intent.name, self.intent.predict, features, palm_of(window), state)
+        await self._prediction(p, item.received_ns)
+        await self._collected(collected)
+
+    async def _prediction(self, p: Prediction, received_ns: int) -> None:
+        arm_state = None
+        if self.control is not None and self.arm is not None:
+            transitions = self._call(self.control.name, self.control.prediction, p)
+            await self._transitions(transitions)
+            arm_state = self._call(self.arm.name, self.arm.frame, p.t, received_ns)
+        await self._sink(self.sink.send_prediction, p, received_ns)
+        if arm_state is not None and self.arm is not None:
+            await self._sink(self.sink.send_arm, arm_state, self.arm.headset_time())
+
+    async def _message(self, message: Event | Select) -> None:
+        collected = self._call("collect", self.collect.message, message) if self.collect else []
+        state = self.state
+        if isinstance(message, Event) and message.kind == "slot_entry" and message.slot_id is not None:
+            state.enter_slot(message.slot_id)
+        interaction = self._call(self.intent.name, self.intent.observe, message, state)
+        if interaction is not None:
+            await self._interaction(interaction)
+        await self._collected(collected)
+
+    async def _interaction(self, interaction: Interaction) -> None:
+        # The controller sees the interaction before the session state applies it (it reads what was
+        # held and which slot was entered), then the state moves to the next phase.
+        transitions: list[Transition] = []
+        if self.control is not None:
+            transitions = self._call(self.control.name, self.control.interaction, interaction)
+        self._call("session", self.state.apply, interaction)
+        await self._transitions(transitions)
+
+    async def _transitions(self, transitions: Sequence[Transition]) -> None:
+        """Goals first: the arm gets its new target before anything is sent to the clients."""
+        if self.arm is not None:
+            for tr in transitions:
+                if tr.goal is not None:
+                    self._call(self.arm.name, self.arm.goal, tr.goal)
+        for tr in transitions:
+            log.info(
+                "controller %s: %s -> %s%s (%s)",
+                tr.phase.value,
+                tr.previous,
+                tr.state,
+                f" {tr.target_id}" if tr.target_id else "",
+                tr.reason,
+            )
+            await self._sink(self.sink.send_transition, tr)
+
+    async def _collected(self, outputs: Sequence[Cue | Scene | Error]) -> None:
         for out in outputs:
-            await self._through(out, index + 1)
+            if isinstance(out, Scene):
+                await self._scene(out)
+            elif isinstance(out, Cue):
+                await self._sink(self.sink.send_cue, out)
+            else:
+                await self._sink(self.sink.send_error, out)
+
+    # ------------------------------------------------------------------ failures
+
+    def _call(self, stage: str, fn: Callable[P, R], *args: P.args, **kwargs: P.kwargs) -> R:
+        try:
+            return fn(*args, **kwargs)
+        except StageFailed:
+            raise
+        except Exception as exc:
+            raise StageFailed(stage, exc) from exc
+
+    async def _sink(self, fn: Callable[P, Awaitable[None]], *args: P.args, **kwargs: P.kwargs) -> None:
+        try:
+            await fn(*args, **kwargs)
+        except Exception as exc:
+            raise StageFailed("sink", exc) from exc
+
+    async def _guarded(self, fn: Callable[P, Awaitable[None]], *args: P.args, **kwargs: P.kwargs) -> None:
+        try:
+            await fn(*args, **kwargs)
+        except StageFailed as exc:
+            self._failed(exc)
+            if self.arm is not None:
+                self._hold()
+            raise
+
+    def _failed(self, exc: StageFailed) -> None:
+        self.errors[exc.stage] = self.errors.get(exc.stage, 0) + 1
+        self.failures = [*self.failures[-99:], exc]
+        log.error("%s; the arm holds and the session ends", exc, exc_info=exc.cause)
+
+    def _hold(self) -> None:
+        assert self.arm is not None
+        try:
+            self.arm.hold()
+        except Exception:  # the arm's own failure: logged with its traceback, counted, never hidden
+            self.errors[ArmStage.name] += 1
+            log.exception("the arm refused to hold")

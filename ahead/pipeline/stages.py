@@ -1,260 +1,206 @@
-"""The built-in stages: thin asyncio wrappers over the I/O-free core."""
+"""The stages, each a typed call over the session state: thin wrappers over the I/O-free core.
+
+    sample --ResampleStage--> Window | Hold --TransformStage--> Features --IntentStage--> Prediction
+    Prediction, Interaction --ControlStage--> [Transition] (goals) --ArmStage--> the arm; ArmState out
+
+Every stage reads the session (``SessionState``) and keeps no copy of it; none changes it (the
+pipeline does, in one place). None blocks: the arm's own I/O runs in its driver (a thread for the
+UR10e's servo loop), and ``goal`` / ``state`` only exchange values.
+"""
 
 from __future__ import annotations
 
-import logging
 import math
 import time
 from collections import deque
-from collections.abc import Sequence
 
 import numpy as np
 
-from ahead.config import ThresholdsConfig
 from ahead.control.controller import Controller, Transition
-from ahead.control.policy import PolicyConfig
-from ahead.control.robot_scene import RobotScene
+from ahead.control.policy import PolicyConfig, ThresholdsConfig
 from ahead.core.geometry import FloatArray
 from ahead.core.hand import PALM
-from ahead.core.resampler import Hold, Resampler
-from ahead.core.scene import Scene
-from ahead.core.transform import HeadCentric
-from ahead.pipeline.items import (
-    EventIn,
-    FeaturesReady,
-    FrameIn,
-    GoalOut,
-    IntentOut,
-    InteractionIn,
-    SceneChanged,
-    SelectIn,
-    SessionEnded,
-    SessionStarted,
-    WindowHeld,
-    WindowReady,
-)
-from ahead.pipeline.runner import Stage
-from ahead.plugins import IntentPlugin, Phase, RobotPlugin
-from ahead.protocol.messages import ControllerMsg, Intent
-
-log = logging.getLogger(__name__)
+from ahead.core.intent import Interaction, Phase, Prediction
+from ahead.core.resampler import Hold, Resampler, Sample, Window
+from ahead.core.transform import Features, HeadCentric
+from ahead.motion.arm import ArmState
+from ahead.motion.goals import Goal, HoldGoal
+from ahead.pipeline.state import SessionState
+from ahead.plugins import IntentModel, Interface, RobotPlugin
+from ahead.protocol.messages import Event, Select
 
 
-class ResampleStage(Stage):
-    """Frames -> fixed T-frame windows (III-A.1), or a hold while the window is not ready."""
+class ResampleStage:
+    """Samples -> fixed T-frame windows (III-A.1), or a hold while the window is not ready."""
 
     name = "resample"
 
     def __init__(self, frames: int, seconds: float, max_gap_s: float) -> None:
         self.resampler = Resampler(frames=frames, seconds=seconds, max_gap_s=max_gap_s)
 
-    async def process(self, item: object) -> Sequence[object]:
-        if isinstance(item, FrameIn):
-            out = self.resampler.push(item.sample)
-            if isinstance(out, Hold):
-                return (WindowHeld(out, item.received_ns),)
-            return (WindowReady(out, item.received_ns),)
-        if isinstance(item, SessionStarted):
-            self.resampler.reset()
-        return (item,)
+    def reset(self) -> None:
+        self.resampler.reset()
+
+    def __call__(self, sample: Sample) -> Window | Hold:
+        return self.resampler.push(sample)
 
 
-class TransformStage(Stage):
-    """Windows -> head-centric features with the current scene (III-A.3)."""
+class TransformStage:
+    """Windows -> head-centric features over the session's scene (III-A.3), mirrored for left hands."""
 
     name = "transform"
 
-    def __init__(self, scene: Scene) -> None:
-        self.scene = scene
-        self.transform = HeadCentric(mirror=False)
+    def __init__(self) -> None:
+        self._transforms = {False: HeadCentric(mirror=False), True: HeadCentric(mirror=True)}
 
-    async def process(self, item: object) -> Sequence[object]:
-        if isinstance(item, WindowReady):
-            features = self.transform(item.window, self.scene)
-            return (FeaturesReady(features, item.window.joints[-1, PALM], item.received_ns),)
-        if isinstance(item, SceneChanged):
-            self.scene = item.scene
-        elif isinstance(item, SessionStarted):
-            self.transform = HeadCentric(mirror=item.mirror)
-        return (item,)
+    def __call__(self, window: Window, state: SessionState) -> Features:
+        return self._transforms[state.mirror](window, state.scene)
 
 
-class IntentStage(Stage):
-    """Features -> an intent message from the configured plugin, for the current phase.
-
-    The phase follows the interface's grasps and releases (``IntentPlugin.observe``: the headset's
-    grasp events, or the UI's execute selections): objects until a grasp, slots until the release.
-    """
+class IntentStage:
+    """Features -> a ``Prediction`` of the session's phase (the model), with the interface's
+    selection; events and selections -> the grasp or release the interface makes of them."""
 
     name = "intent"
 
-    def __init__(self, plugin: IntentPlugin, scene: Scene) -> None:
-        self.plugin = plugin
-        self.scene = scene
-        self.phase = Phase.OBJECT
-        plugin.set_scene(scene)
+    def __init__(self, model: IntentModel, interface: Interface) -> None:
+        self.model = model
+        self.interface = interface
+        self._phase = Phase.OBJECT  # the phase the model's per-phase state was last used for
 
-    def candidates(self) -> tuple[str, ...]:
-        return self.scene.object_ids if self.phase is Phase.OBJECT else self.scene.slot_ids
+    def start(self, state: SessionState) -> None:
+        """A new session, or a new scene: the model and the interface start afresh."""
+        self.model.set_scene(state.scene)
+        self.model.reset()
+        self.interface.reset()
+        self._phase = state.phase
 
-    async def process(self, item: object) -> Sequence[object]:
-        if isinstance(item, FeaturesReady):
-            probs = np.asarray(self.plugin.predict(item.features, self.phase), dtype=np.float64)
-            ids = self.candidates()
-            if probs.shape != (len(ids),):
-                raise ValueError(
-                    f"intent plugin {self.plugin.name!r} returned {probs.shape[0] if probs.ndim else 0} "
-                    f"probabilities for {len(ids)} {self.phase.value} candidates"
-                )
-            values = probs.tolist()  # plain floats: cheaper than numpy for a handful of values
-            if not all(math.isfinite(v) for v in values):
-                raise ValueError(
-                    f"intent plugin {self.plugin.name!r} returned non-finite probabilities {values}"
-                )
-            top1 = ids[values.index(max(values))] if ids else None  # the first maximum, as argmax
-            # Built from values this stage checked above: skip re-validating them on the hot path.
-            msg = Intent.model_construct(
-                t=item.features.t,
-                phase=self.phase.value,
-                ready=True,
-                candidates=list(ids),
-                probs=[round(v, 6) for v in values],
-                top1=top1,
-                selected=self.plugin.selection(self.phase),
-                plugin=self.plugin.name,
+    def predict(self, features: Features, palm: FloatArray, state: SessionState) -> Prediction:
+        """``palm``: the window's newest palm in the headset world frame (the controller gates on it)."""
+        phase, ids = state.phase, state.candidates()
+        self.interface.frame(features, state, ids)
+        probs = np.asarray(self.model.predict(features, phase), dtype=np.float64)
+        if probs.shape != (len(ids),):
+            raise ValueError(
+                f"intent model {self.model.name!r} returned {probs.shape[0] if probs.ndim else 0} "
+                f"probabilities for {len(ids)} {phase.value} candidates"
             )
-            return (IntentOut(msg, item.palm, item.received_ns), item)
-        if isinstance(item, WindowHeld):
-            msg = Intent.model_construct(
-                t=item.hold.t,
-                phase=self.phase.value,
-                ready=False,
-                hold_reason=item.hold.reason.value,
-                candidates=list(self.candidates()),
-                probs=[],
-                top1=None,
-                selected=self.plugin.selection(self.phase),
-                plugin=self.plugin.name,
-            )
-            return (IntentOut(msg, None, item.received_ns), item)
-        if isinstance(item, EventIn | SelectIn):
-            interaction = self.plugin.observe(item.event if isinstance(item, EventIn) else item.select)
-            if interaction is not None:
-                # A release, or a redo abandoning the held object, returns to objects.
-                self.phase = Phase.SLOT if interaction.kind == "grasp" else Phase.OBJECT
-                return (item, InteractionIn(interaction, item.received_ns))
-        elif isinstance(item, SceneChanged):
-            self.scene = item.scene
-            self.plugin.set_scene(item.scene)
-        elif isinstance(item, SessionStarted):
-            self.phase = Phase.OBJECT
-            self.plugin.reset()
-        return (item,)
+        values = probs.tolist()  # plain floats: cheaper than numpy for a handful of values
+        if not all(math.isfinite(v) for v in values):
+            raise ValueError(f"intent model {self.model.name!r} returned non-finite probabilities {values}")
+        return Prediction(
+            t=features.t,
+            phase=phase,
+            candidates=ids,
+            probs=tuple(values),
+            palm=palm,
+            selected=self.interface.selection(state),
+            model=self.model.name,
+        )
+
+    def held(self, hold: Hold, state: SessionState) -> Prediction:
+        return Prediction(
+            t=hold.t,
+            phase=state.phase,
+            candidates=state.candidates(),
+            probs=(),
+            palm=None,
+            selected=self.interface.selection(state),
+            model=self.model.name,
+            hold=hold.reason,
+        )
+
+    def observe(self, message: Event | Select, state: SessionState) -> Interaction | None:
+        return self.interface.observe(message, state)
 
 
-class RobotStage(Stage):
-    """Hands every item to the robot plugin and passes on what the robot publishes.
-
-    ``latencies_ns`` holds, per frame, the time from its arrival to the robot having its outcome: the
-    controller emits a frame's goal before its intent, so when the intent has been handled here the
-    robot has its target (the per-frame path of the benchmarks, "frame to robot target").
-    """
-
-    name = "robot"
-
-    def __init__(self, robot: RobotPlugin) -> None:
-        self.robot = robot
-        self.latencies_ns: deque[int] = deque(maxlen=100_000)
-
-    async def process(self, item: object) -> Sequence[object]:
-        published = await self.robot.handle(item)
-        if isinstance(item, IntentOut):
-            self.latencies_ns.append(time.perf_counter_ns() - item.received_ns)
-        return (item, *published)
-
-
-class ControllerStage(Stage):
-    """Intents, grasps and releases -> controller transitions (published) and goals for the arm."""
+class ControlStage:
+    """Predictions and interactions -> controller transitions, each with the goal for the arm."""
 
     name = "controller"
 
     def __init__(
         self,
-        scene: RobotScene,
-        plugin: IntentPlugin,
+        state: SessionState,
+        interface: Interface,
         thresholds: ThresholdsConfig,
         config: PolicyConfig | None = None,
     ) -> None:
-        self.scene = scene
-        self.plugin = plugin
+        self.state = state
+        self.steering = {phase: interface.steering(phase) for phase in Phase}
         self.thresholds = thresholds
         self.config = config or PolicyConfig()
-        self.controller = self._new()
-        self._palm: FloatArray | None = None
+        self.palm: FloatArray | None = None  # the newest world palm (a release without one is placed by it)
+        self.restart()
 
-    def _new(self) -> Controller:
-        steering = {phase: self.plugin.steering(phase) for phase in Phase}
-        return Controller(self.scene, self.thresholds, steering, self.config)
+    def restart(self) -> None:
+        """A new session or scene: a fresh controller over the session's state."""
+        self.controller = Controller(self.state, self.thresholds, self.steering, self.config)
+        self.palm = None
 
-    async def process(self, item: object) -> Sequence[object]:
-        if isinstance(item, IntentOut):
-            m = item.message
-            if m.phase != self.controller.phase.value:
-                # Only after a grasp or release the controller refused (logged there): skip, don't guess.
-                out = []
-            elif m.ready:
-                assert item.palm is not None
-                self._palm = item.palm
-                out = self.controller.on_intent(m.t, tuple(m.candidates), m.probs, item.palm, m.selected)
-            elif m.hold_reason in ("gap", "untracked"):
-                out = self.controller.on_hold(m.t, f"hand tracking {m.hold_reason}")
-            else:
-                out = []
-        elif isinstance(item, InteractionIn):
-            out = self.controller.on_interaction(item.interaction, self._palm)
-        elif isinstance(item, EventIn):
-            if item.event.kind == "slot_entry" and item.event.slot_id is not None:
-                self.controller.on_slot_entry(item.event.slot_id)
-            return (item,)
-        elif isinstance(item, SessionStarted):
-            self.controller, self._palm = self._new(), None
-            return (item,)
-        elif isinstance(item, SessionEnded):
-            out = self.controller.end_session(
-                self.controller.transitions[-1].t if self.controller.transitions else 0.0
-            )
-        elif isinstance(item, SceneChanged):
-            self.scene = RobotScene.build(item.scene, self.scene.calibration)
-            self.controller = self._new()
-            return (item,)
-        else:
-            return (item,)
-        if not out:
-            return (item,)
-        for tr in out:
-            log.info(
-                "controller %s: %s -> %s%s (%s)",
-                tr.phase.value,
-                tr.previous,
-                tr.state,
-                f" {tr.target_id}" if tr.target_id else "",
-                tr.reason,
-            )
-        received = getattr(item, "received_ns", 0)
-        # Goals first: the arm gets its new target before anything is sent to the clients.
-        goals: list[object] = [GoalOut(tr.goal, tr.t, received) for tr in out if tr.goal is not None]
-        return [*goals, *(_controller_msg(tr) for tr in out), item]
+    def prediction(self, p: Prediction) -> list[Transition]:
+        if p.palm is not None:
+            self.palm = p.palm
+        return self.controller.on_prediction(p)
+
+    def interaction(self, interaction: Interaction) -> list[Transition]:
+        return self.controller.on_interaction(interaction, self.palm)
+
+    def end(self) -> list[Transition]:
+        last = self.controller.transitions
+        return self.controller.end_session(last[-1].t if last else 0.0)
 
 
-def _controller_msg(tr: Transition) -> ControllerMsg:
-    target = None if tr.target is None else (float(tr.target[0]), float(tr.target[1]), float(tr.target[2]))
-    return ControllerMsg.model_construct(
-        t=tr.t,
-        phase=tr.phase.value,
-        state=tr.state,
-        previous=tr.previous,
-        target_id=tr.target_id,
-        target=target,
-        candidates=None if tr.candidates is None else list(tr.candidates),
-        reason=tr.reason,
-    )
+class ArmStage:
+    """Goals -> the arm; the arm's state out at ``state_hz`` of headset time.
+
+    ``latencies_ns`` holds, per frame, the time from its arrival to the arm having that frame's goals
+    (the per-frame path of the benchmarks, "frame to robot target").
+    """
+
+    name = "arm"
+
+    def __init__(self, robot: RobotPlugin, state_hz: float) -> None:
+        self.robot = robot
+        self.period = 1.0 / state_hz
+        self.latencies_ns: deque[int] = deque(maxlen=100_000)
+        self._next_state = 0.0
+        self._last_frame: tuple[float, float] | None = None  # (headset t, perf_counter at arrival)
+
+    def start(self) -> None:
+        self._next_state, self._last_frame = 0.0, None
+        self.robot.new_session()
+
+    def goal(self, goal: Goal) -> None:
+        self.robot.goal(goal)
+
+    def hold(self) -> None:
+        """Stop the arm and drop what is queued (the session ended, or a stage failed)."""
+        self.robot.goal(HoldGoal())
+
+    def frame(self, t: float, received_ns: int) -> ArmState | None:
+        """A frame at headset time ``t`` went through: the state, when one is due."""
+        self._last_frame = (t, time.perf_counter())
+        self.robot.advance(t)
+        self.latencies_ns.append(time.perf_counter_ns() - received_ns)
+        if t < self._next_state:
+            return None
+        state = self.robot.state()
+        if state is None:
+            return None
+        self._next_state = max(self._next_state + self.period, t)
+        return state
+
+    def headset_time(self) -> float:
+        """Now on the client's clock: the newest frame's time, plus the wall time since it arrived
+        for an arm on the wall clock."""
+        if self._last_frame is None:
+            return 0.0
+        t, at = self._last_frame
+        return t + (time.perf_counter() - at) if self.robot.realtime else t
+
+
+def palm_of(window: Window) -> FloatArray:
+    """The newest palm of a window, headset world frame."""
+    palm: FloatArray = window.joints[-1, PALM]
+    return palm

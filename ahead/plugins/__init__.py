@@ -1,4 +1,4 @@
-"""Plugin contracts and the registry that finds plugins through entry points.
+"""Plugin contracts and the registries that find plugins through entry points.
 
 The built-in plugins live in the top-level ``plugins/`` folder (package ``ahead_plugins``) and are
 registered in ``pyproject.toml`` exactly as a third-party package would register its own:
@@ -7,17 +7,21 @@ registered in ``pyproject.toml`` exactly as a third-party package would register
     nearest = "ahead_plugins.intent.nearest:NearestIntent"
 """
 
-from ahead.plugins.base import IntentPlugin, Interaction, Phase, PluginConfig, RobotPlugin, Steering
-from ahead.plugins.registry import INTENT, ROBOT, Registry
+from ahead.core.intent import Interaction, Phase, Steering
+from ahead.plugins.base import IntentModel, Interface, PluginConfig, RobotPlugin, headset_interaction
+from ahead.plugins.registry import INTENT, INTERFACE, ROBOT, Registry
 
 __all__ = [
     "INTENT",
+    "INTERFACE",
     "ROBOT",
-    "IntentPlugin",
+    "IntentModel",
     "Interaction",
+    "Interface",
     "Phase",
     "PluginConfig",
     "Registry",
     "RobotPlugin",
     "Steering",
+    "headset_interaction",
 ]

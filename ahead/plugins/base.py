@@ -1,4 +1,11 @@
-"""What a plugin must provide. Each kind is an abstract class with a pydantic config model.
+"""What a plugin must provide, split by job. Each kind is an abstract class with a pydantic config model.
+
+* ``IntentModel`` (``intent:``): one head-centric window -> probabilities over the phase's candidates.
+* ``Interface`` (``interface:``): what counts as a grasp or a release, explicit selections, and what the
+  robot may act on (``Steering``). The default is the headset's own grasp events and the gated
+  preview/commit of the paper; the user study's UI, Dwell and Nearest conditions are interfaces too.
+* ``RobotPlugin`` (``robot:``): an arm: ``goal(Goal)``, ``state() -> ArmState``, ``stop()``. The
+  pipeline's arm stage publishes its state and handles sessions, so a driver stays small.
 
 A plugin's config is chosen by its ``type`` key (``intent: {type: nearest}``); the plugin's ``Config``
 declares ``type: Literal["<name>"]`` and forbids unknown keys, so a typo fails at start-up.
@@ -7,21 +14,19 @@ declares ``type: Literal["<name>"]`` and forbids unknown keys, so a typo fails a
 from __future__ import annotations
 
 from abc import ABC, abstractmethod
-from collections.abc import Sequence
-from dataclasses import dataclass
-from enum import StrEnum
-from typing import TYPE_CHECKING, ClassVar, Literal
+from typing import ClassVar
 
 import numpy as np
 import numpy.typing as npt
 from pydantic import BaseModel, ConfigDict
 
+from ahead.control.robot_scene import RobotScene
+from ahead.core.intent import Interaction, Phase, SessionView, Steering
 from ahead.core.scene import Scene
 from ahead.core.transform import Features
+from ahead.motion.arm import ArmState
+from ahead.motion.goals import Goal
 from ahead.protocol.messages import Event, Select
-
-if TYPE_CHECKING:
-    from ahead.control.robot_scene import RobotScene
 
 
 class PluginConfig(BaseModel):
@@ -29,40 +34,11 @@ class PluginConfig(BaseModel):
     type: str
 
 
-class Phase(StrEnum):
-    """Which candidates are predicted: objects before a grasp event, slots until its release."""
-
-    OBJECT = "object"
-    SLOT = "slot"
-
-
-class Steering(StrEnum):
-    """How the controller turns an intent plugin's output into robot motion, per phase (III-D, IV-B)."""
-
-    GATED = "gated"  # distance-gated preview/commit with hysteresis (the learned model, III-D)
-    FOLLOW = "follow"  # go to the top-1 of every frame, no gate (the Nearest baseline's objects)
-    SELECT = "select"  # go only to an explicit selection (UI; Dwell; slot entry for Nearest)
-
-
-@dataclass(frozen=True, slots=True)
-class Interaction:
-    """A grasp or release as the interface defines it (a grasp event, or a UI ``execute``)."""
-
-    kind: Literal["grasp", "release", "abandon"]
-    id: str | None  # the object grasped or released; None for abandon
-    t: float
-    slot_id: str | None = None  # a release into a slot the interface names (the UI's execute)
-
-
-class IntentPlugin(ABC):
+class IntentModel(ABC):
     """Turns one head-centric window into a distribution over the current phase's candidates.
 
     ``predict`` is called once per frame on the hot path and must not block: keep it to pure compute
     (the whole frame-to-intent path has a budget of about 1 ms).
-
-    An interface (the user-study conditions) may also *select* candidates explicitly (``selection``)
-    and decide what counts as a grasp or a release (``observe``); ``steering`` tells the controller
-    which of its outputs to act on.
     """
 
     name: ClassVar[str]
@@ -76,42 +52,70 @@ class IntentPlugin(ABC):
         """Probabilities over the valid candidates of ``phase`` (the True entries of its mask, in
         scene order); non-negative and summing to 1."""
 
-    def reset(self) -> None:  # noqa: B027 - optional hook, most plugins are stateless
-        """Forget per-session state (called when a controller connects)."""
+    def reset(self) -> None:  # noqa: B027 - optional hook, most models are stateless
+        """Forget per-session state (called when a controller connects, and on a new phase)."""
 
     def set_scene(self, scene: Scene) -> None:  # noqa: B027 - optional hook
         """The current scene (at start and whenever it changes): ids in scene order, world geometry."""
 
-    def steering(self, phase: Phase) -> Steering:
-        return Steering.GATED
 
-    def selection(self, phase: Phase) -> str | None:
-        """The candidate of ``phase`` selected explicitly, if this interface selects (else None)."""
-        return None
+class Interface(ABC):
+    """How the operator tells the robot what to do, beyond the predictions.
 
-    def observe(self, message: Event | Select) -> Interaction | None:
-        """See an accepted event or selection; return the grasp or release it stands for, if any.
-
-        The default follows the headset's grasp callbacks: ``grasp`` and ``release`` events, and a
-        ``trial_redo`` abandons whatever the hand held. Selections mean nothing to it.
-        """
-        if isinstance(message, Event):
-            if message.kind in ("grasp", "release"):
-                return Interaction(message.kind, message.object_id, message.t)
-            if message.kind == "trial_redo":
-                return Interaction("abandon", None, message.t)
-        return None
-
-
-class RobotPlugin(ABC):
-    """A robot driver: the last stage of the pipeline.
-
-    It is started before the first client connects and stopped on shutdown; ``handle`` receives every
-    pipeline item (intents, controller decisions, events) and returns items to publish (robot states).
+    ``observe`` sees every accepted event and selection and returns the grasp or release it stands
+    for; ``selection`` is an explicit choice of a candidate; ``steering`` says what the controller
+    acts on; ``frame`` sees each frame's features (an interface that reacts to the palm, as Dwell).
+    The phase, the held object and the slot entry are the session's (``SessionView``): an interface
+    reads them there and keeps only its own choices.
     """
 
     name: ClassVar[str]
     Config: ClassVar[type[PluginConfig]]
+
+    def __init__(self, config: PluginConfig) -> None:
+        self.config = config
+
+    @abstractmethod
+    def steering(self, phase: Phase) -> Steering: ...
+
+    @abstractmethod
+    def observe(self, message: Event | Select, session: SessionView) -> Interaction | None:
+        """See an accepted event or selection; return the grasp or release it stands for, if any."""
+
+    def selection(self, session: SessionView) -> str | None:
+        """The candidate of the session's phase selected explicitly, if this interface selects."""
+        return None
+
+    def frame(self, features: Features, session: SessionView, candidates: tuple[str, ...]) -> None:  # noqa: B027
+        """See one frame's features and the phase's candidate ids (an interface that reacts to the palm)."""
+
+    def reset(self) -> None:  # noqa: B027 - optional hook
+        """Forget per-session state (called when a controller connects)."""
+
+
+def headset_interaction(message: Event | Select) -> Interaction | None:
+    """The headset's grasp callbacks: ``grasp`` and ``release`` events; a ``trial_redo`` abandons
+    whatever the hand held. Selections mean nothing here."""
+    if isinstance(message, Event):
+        if message.kind in ("grasp", "release"):
+            return Interaction(message.kind, message.object_id, message.t)
+        if message.kind == "trial_redo":
+            return Interaction("abandon", None, message.t)
+    return None
+
+
+class RobotPlugin(ABC):
+    """An arm, started before the first client connects and stopped on shutdown.
+
+    ``goal`` hands it a new target (robot base frame) and must not block; ``state`` returns the latest
+    measured state. ``realtime`` says whether the arm runs on the wall clock (its states are stamped
+    with the time since the newest frame) or follows the frames' timestamps (``advance``).
+    """
+
+    name: ClassVar[str]
+    Config: ClassVar[type[PluginConfig]]
+    realtime: bool = True
+    state_hz: float = 30.0  # how often the pipeline publishes the arm's state (headset time)
 
     def __init__(self, config: PluginConfig) -> None:
         self.config = config
@@ -128,5 +132,15 @@ class RobotPlugin(ABC):
         """Hold the robot and disconnect. Must be safe to call twice."""
 
     @abstractmethod
-    async def handle(self, item: object) -> Sequence[object]:
-        """React to one pipeline item; return the items to publish."""
+    def goal(self, goal: Goal) -> None:
+        """A new goal for the arm (a ``HoldGoal`` stops it); never blocks."""
+
+    @abstractmethod
+    def state(self) -> ArmState | None:
+        """The latest measured state; None before the arm has reported one."""
+
+    def advance(self, t: float) -> None:  # noqa: B027 - optional hook
+        """The headset time of the newest frame (an arm that follows the frames' clock moves to it)."""
+
+    def new_session(self) -> None:  # noqa: B027 - optional hook
+        """A new headset connected: its clock starts afresh."""

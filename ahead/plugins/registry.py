@@ -12,20 +12,27 @@ from typing import Any, Generic, TypeVar
 from pydantic import ValidationError
 
 from ahead.errors import ConfigError, PluginError, PluginNotAvailable
-from ahead.plugins.base import IntentPlugin, PluginConfig, RobotPlugin
+from ahead.plugins.base import IntentModel, Interface, PluginConfig, RobotPlugin
 
-P = TypeVar("P", IntentPlugin, RobotPlugin)
+P = TypeVar("P", IntentModel, Interface, RobotPlugin)
 
 
 class Registry(Generic[P]):
     def __init__(
-        self, kind: str, group: str, base: type[Any], planned: Mapping[str, str] | None = None
+        self,
+        kind: str,
+        group: str,
+        base: type[Any],
+        planned: Mapping[str, str] | None = None,
+        moved: Mapping[str, str] | None = None,
     ) -> None:
         self.kind = kind
         self.group = group
         self.base: type[Any] = base  # abstract by design, which ``type[P]`` would not admit
         # Names AHEAD plans but has not built: looking one up says so instead of "unknown".
         self.planned = dict(planned or {})
+        # Names that now live elsewhere (e.g. an interface once configured as an intent plugin).
+        self.moved = dict(moved or {})
         self._plugins: dict[str, type[P]] = {}
         self._loaded = False
 
@@ -41,6 +48,8 @@ class Registry(Generic[P]):
         self._load()
         if name in self._plugins:
             return self._plugins[name]
+        if name in self.moved:
+            raise PluginError(f"{name!r} is not {_a(self.kind)} plugin any more: {self.moved[name]}")
         if name in self.planned:
             raise PluginNotAvailable(
                 f"{self.kind} plugin {name!r} is not available yet ({self.planned[name]}); "
@@ -112,6 +121,10 @@ class Registry(Generic[P]):
             raise PluginError(f'{where}: Config must forbid unknown keys (model_config extra="forbid")')
 
 
+def _a(kind: str) -> str:
+    return ("an " if kind[0] in "aeiou" else "a ") + kind
+
+
 def _where(cls: Any) -> str:
     return f"{getattr(cls, '__module__', '?')}.{getattr(cls, '__qualname__', repr(cls))}"
 
@@ -124,5 +137,14 @@ def _describe(exc: ValidationError, field: str) -> str:
     return "; ".join(parts)
 
 
-INTENT: Registry[IntentPlugin] = Registry("intent", "ahead.intent", IntentPlugin)
+INTENT: Registry[IntentModel] = Registry(
+    "intent",
+    "ahead.intent",
+    IntentModel,
+    moved={
+        name: f"it is an interface; set interface.type: {to} (and intent.type to a model, e.g. nearest)"
+        for name, to in (("ui", "ui"), ("dwell", "dwell"))
+    },
+)
+INTERFACE: Registry[Interface] = Registry("interface", "ahead.interface", Interface)
 ROBOT: Registry[RobotPlugin] = Registry("robot", "ahead.robot", RobotPlugin)

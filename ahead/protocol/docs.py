@@ -58,6 +58,8 @@ ERROR_CODES: dict[str, str] = {
     "timestamp_backwards": "a `frame` (or `event`/`select`) is older than the previous one of its kind",
     "unknown_object": "an `object_id` or `id` that the scene does not contain",
     "unknown_slot": "a `slot_id` or `id` that the scene does not contain",
+    "internal_error": "**fatal** - a server stage failed on this session (a bug, logged with its "
+    "traceback); the robot holds and the session ends; reconnect to start a new one",
     "invalid_event": "an event that contradicts the state (grasp while holding, release of another object, "
     "a trial_* event out of turn or outside data collection)",
 }
@@ -287,7 +289,7 @@ the id is the scene's object id. `slot_entry` fires when the held object enters 
 After `grasp`, intents switch from objects to slots; after `release`, back to objects.
 
 {_section(Select, ex)}
-`select` drives the UI interface (`intent: {{type: ui}}`, the paper's UI baseline): `select` picks the
+`select` drives the UI interface (`interface: {{type: ui}}`, the paper's UI baseline): `select` picks the
 target the robot goes to, `execute` on the selected object grasps it (as a `grasp` event would) and
 `execute` on the selected slot places it (as a `release` would). Other interfaces ignore selections.
 

@@ -233,8 +233,8 @@ class Intent(_Message):
     top1: str | None = Field(description="the most probable candidate")
     selected: str | None = Field(
         default=None,
-        description="the candidate the interface has selected explicitly (the ui and dwell plugins, and "
-        "slot entry for nearest): the robot commits to it; null for predictive plugins (since 1.2)",
+        description="the candidate the interface has selected explicitly (the ui and dwell interfaces, "
+        "and slot entry for follow): the robot commits to it; null for the headset interface (since 1.2)",
     )
     plugin: str
 

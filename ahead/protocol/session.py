@@ -60,6 +60,9 @@ class ConnectionRules:
     """Validates every message of one connection in order.
 
     ``object_ids`` / ``slot_ids`` return the current scene's ids (the scene can change mid-session).
+    Admission is decided here too, from what the host reports when the hello arrives: ``controller``
+    gives the client name of the connected controller (None when there is none) and
+    ``observers_free`` how many more observers may join.
     """
 
     def __init__(
@@ -72,6 +75,9 @@ class ConnectionRules:
         slot_ids: Callable[[], Collection[str]],
         now: float,
         collect: bool = False,
+        controller: Callable[[], str | None] = lambda: None,
+        observers_free: Callable[[], int] = lambda: 1,
+        max_observers: int = 1,
     ) -> None:
         self.state = State.AWAITING_HELLO
         self.hello: Hello | None = None
@@ -84,6 +90,9 @@ class ConnectionRules:
         self._last_event_t = -1.0
         self.holding: str | None = None  # the object between grasp and release
         self._collect = collect  # data-collection server: trial_* events are allowed
+        self._controller = controller
+        self._observers_free = observers_free
+        self._max_observers = max_observers
 
     @property
     def role(self) -> Literal["controller", "observer"]:
@@ -160,6 +169,17 @@ class ConnectionRules:
                 "missing or wrong auth_token; use the token from the server config",
                 "auth_token",
             )
+        if hello.role == "controller" and (other := self._controller()) is not None:
+            raise SessionError(
+                "controller_busy",
+                f'another client ({other!r}) controls this robot; connect with role "observer" '
+                "or close that client first",
+                "role",
+            )
+        if hello.role == "observer" and self._observers_free() <= 0:
+            raise SessionError(
+                "observers_full", f"{self._max_observers} observers are already connected", "role"
+            )
         self.hello = hello
         self.state = State.ACTIVE
 
@@ -215,7 +235,7 @@ class ConnectionRules:
 
 
 # Errors after which the connection is closed: the client cannot go on without reconnecting.
-_FATAL = frozenset({"unsupported_version", "auth_failed"})
+_FATAL = frozenset({"unsupported_version", "auth_failed", "controller_busy", "observers_full"})
 
 
 def _safe_seq(data: str | bytes) -> int | None:

@@ -58,6 +58,8 @@ class RecordingSummary:
     topics: dict[str, int] = field(default_factory=dict)  # message count per topic
     schemas: dict[str, str] = field(default_factory=dict)  # topic -> schema name(s), ", "-joined
     metadata: dict[str, dict[str, str]] = field(default_factory=dict)  # record name -> key/values
+    errors: dict[str, int] = field(default_factory=dict)  # /error messages per code
+    failures: list[str] = field(default_factory=list)  # the messages of fatal internal errors
 
 
 # -- public API -------------------------------------------------------------------------------------
@@ -85,7 +87,15 @@ def summarize(path: str | Path) -> RecordingSummary:
     p = Path(path)
     _check_mcap_file(p)
     fast = _summary_from_index(p)
-    return fast if fast is not None else _summary_by_scan(p)
+    summary = fast if fast is not None else _summary_by_scan(p)
+    if summary.topics.get("/error"):
+        # What went wrong is worth a read of that topic: errors sent, and the stages that failed.
+        for m in read_messages(p, ["/error"]):
+            code = str(m.data.get("code", "?"))
+            summary.errors[code] = summary.errors.get(code, 0) + 1
+            if code == "internal_error":
+                summary.failures.append(str(m.data.get("message", "")))
+    return summary
 
 
 def format_summary(s: RecordingSummary) -> str:
@@ -115,6 +125,12 @@ def format_summary(s: RecordingSummary) -> str:
             lines.append(f"  {topic:<{width}}  {schema:<{swidth}}  {count:>{cwidth}} msgs{rate}")
     else:
         lines.append("Topics     (none)")
+    if s.errors:
+        lines.append("Errors")
+        for code in sorted(s.errors):
+            lines.append(f"  {code:<20}  {s.errors[code]}")
+        for text in s.failures:
+            lines.append(f"  SESSION FAILED: {text}")
     if s.metadata:
         lines.append("Metadata")
         for name in sorted(s.metadata):

@@ -1,13 +1,15 @@
-"""WebSocket ingest: the thin glue between a socket and ``ConnectionRules`` and the pipeline.
+"""WebSocket ingest: the thin glue between a socket, ``ConnectionRules`` and the host (the service).
 
-Every decision about a message is made by the I/O-free ``ConnectionRules``; this module only reads,
-answers, forwards and records. A bad message is answered with an ``error`` and dropped; the
-connection, the pipeline and the robot carry on.
+Every decision about a message, admission included, is made by the I/O-free ``ConnectionRules``; this
+module only reads, answers, forwards and records. A bad message is answered with an ``error`` and
+dropped; the connection, the pipeline and the robot carry on. A pipeline stage that fails (a bug) ends
+the session: the client gets a fatal ``internal_error`` and the connection closes (the arm holds).
 """
 
 from __future__ import annotations
 
 import asyncio
+import contextlib
 import logging
 import time
 
@@ -16,13 +18,13 @@ from websockets.asyncio.server import Server, ServerConnection
 from websockets.asyncio.server import serve as ws_serve
 from websockets.exceptions import ConnectionClosed
 
-from ahead.errors import SessionError
+from ahead.pipeline import StageFailed
 from ahead.pipeline.items import EventIn, FrameIn, SelectIn
-from ahead.protocol.codec import encode, error_message
+from ahead.protocol.codec import encode
 from ahead.protocol.convert import frame_to_sample
 from ahead.protocol.messages import Error, Event, Frame, Hello, Select
 from ahead.protocol.session import Accepted, ConnectionRules
-from ahead.server.service import Service, Session
+from ahead.server.host import Host, Session
 from ahead.server.tls import server_context
 
 log = logging.getLogger(__name__)
@@ -32,8 +34,8 @@ log = logging.getLogger(__name__)
 HARD_LIMIT_FACTOR = 4
 
 
-async def serve(service: Service) -> Server:
-    cfg = service.config.server
+async def serve(service: Host) -> Server:
+    cfg = service.settings
     ssl = server_context(cfg.tls_cert, cfg.tls_key) if cfg.tls_cert and cfg.tls_key else None
 
     async def handler(ws: ServerConnection) -> None:
@@ -50,10 +52,10 @@ async def serve(service: Service) -> Server:
 
 
 class _Connection:
-    def __init__(self, service: Service, ws: ServerConnection) -> None:
+    def __init__(self, service: Host, ws: ServerConnection) -> None:
         self.service = service
         self.ws = ws
-        cfg = service.config.server
+        cfg = service.settings
         self.rules = ConnectionRules(
             auth_token=cfg.auth_token,
             max_message_bytes=cfg.max_message_bytes,
@@ -61,7 +63,10 @@ class _Connection:
             object_ids=lambda: service.scene.object_ids,
             slot_ids=lambda: service.scene.slot_ids,
             now=time.monotonic(),
-            collect=service.collect is not None,
+            collect=service.collecting,
+            controller=service.controller_client,
+            observers_free=service.observers_free,
+            max_observers=cfg.max_observers,
         )
         self.session: Session | None = None
         self.observer = False
@@ -71,13 +76,28 @@ class _Connection:
             await self._loop()
         except ConnectionClosed:
             pass
+        except StageFailed as exc:  # a bug, logged and counted by the pipeline: end this session
+            await self._failed(exc)
         finally:
             if self.session is not None:
                 await self.service.close_session(self.session)
-            self.service.observers.discard(self.ws)
+            self.service.remove_observer(self.ws)
+
+    async def _failed(self, exc: StageFailed) -> None:
+        self.service.count("failed_sessions")
+        error = Error(
+            code="internal_error",
+            message=f"{exc}; the robot holds and this session ends (see the server log); reconnect",
+            field="$",
+            fatal=True,
+        )
+        self._record("/error", error)
+        self.rules.close()
+        with contextlib.suppress(ConnectionClosed):  # the client went away first: nothing to tell it
+            await self._fatal(error, close_code=1011)
 
     async def _loop(self) -> None:
-        limit = self.service.config.server.hello_timeout_s
+        limit = self.service.settings.hello_timeout_s
         try:
             async with asyncio.timeout(limit):
                 first = await self.ws.recv()
@@ -110,42 +130,29 @@ class _Connection:
             return True
         msg = result.message
         if isinstance(msg, Frame):
-            self.service.counters["frames"] += 1
             self._record("/frame", msg, publish_time_ns=int(msg.t * 1e9))
-            await self.service.pipeline.submit(FrameIn(msg, frame_to_sample(msg), received_ns))
+            await self.service.frame(FrameIn(msg, frame_to_sample(msg), received_ns))
         elif isinstance(msg, Event):
             self._record("/event", msg, publish_time_ns=int(msg.t * 1e9))
-            await self.service.pipeline.submit(EventIn(msg, received_ns))
+            await self.service.event(EventIn(msg, received_ns))
         elif isinstance(msg, Select):
             self._record("/select", msg, publish_time_ns=int(msg.t * 1e9))
-            await self.service.pipeline.submit(SelectIn(msg, received_ns))
+            await self.service.select(SelectIn(msg, received_ns))
         elif isinstance(msg, Hello):
             return await self._hello(msg)
         return True
 
     async def _hello(self, hello: Hello) -> bool:
+        """An accepted hello (``ConnectionRules`` decided admission): open the session or join as an
+        observer, then welcome the client and send it the scene."""
         service = self.service
-        if hello.role == "controller" and service.controller is not None:
-            other = service.controller.hello.client
-            return not await self._refuse(
-                "controller_busy",
-                f'another client ({other!r}) controls this robot; connect with role "observer" '
-                "or close that client first",
-                "role",
-            )
-        if hello.role == "observer" and len(service.observers) >= service.config.server.max_observers:
-            return not await self._refuse(
-                "observers_full",
-                f"{service.config.server.max_observers} observers are already connected",
-                "role",
-            )
         if hello.role == "controller":
             self.session = await service.open_session(hello, self.ws)
             session_id = self.session.id
         else:
             self.observer = True
-            service.observers.add(self.ws)
-            session_id = service.controller.id if service.controller else ""
+            service.add_observer(self.ws)
+            session_id = service.session_id
         welcome = service.welcome(session_id, hello.role)
         await self.ws.send(encode(welcome))
         await self.ws.send(encode(service.scene_msg))
@@ -157,15 +164,10 @@ class _Connection:
         if self.session is not None:
             self.session.record(topic, message, publish_time_ns)
 
-    async def _refuse(self, code: str, message: str, field: str) -> bool:
-        self.rules.close()
-        await self._fatal(error_message(SessionError(code, message, field), fatal=True))
-        return True
-
     async def _send_error(self, error: Error) -> None:
-        self.service.counters["errors_sent"] += 1
+        self.service.count("errors_sent")
         await self.ws.send(encode(error))
 
-    async def _fatal(self, error: Error) -> None:
+    async def _fatal(self, error: Error, close_code: int = 1008) -> None:
         await self._send_error(error)
-        await self.ws.close(code=1008, reason=error.code)
+        await self.ws.close(code=close_code, reason=error.code)

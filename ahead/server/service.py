@@ -1,7 +1,8 @@
 """The AHEAD service: one asyncio process that owns the pipeline, the sessions and the socket.
 
 A *session* is one controller connection, from its accepted hello to its disconnect; it gets a fresh
-pipeline state and its own MCAP recording. Observers receive what the controller receives.
+session state and its own MCAP recording. Observers receive what the controller receives. The service
+is also the pipeline's sink: the one place where domain values become protocol messages.
 """
 
 from __future__ import annotations
@@ -13,119 +14,107 @@ import logging
 import time
 import uuid
 from collections import deque
-from dataclasses import dataclass, field
 from datetime import UTC, datetime
 from pathlib import Path
 from typing import Any
 
 from pydantic import BaseModel
 from websockets.asyncio.server import Server, ServerConnection
+from websockets.exceptions import ConnectionClosed
 
 from ahead import __version__
-from ahead.collect.stage import CollectStage
-from ahead.config import AheadConfig
+from ahead.config import AheadConfig, ServerConfig
+from ahead.control.controller import Transition
 from ahead.control.robot_scene import RobotScene
+from ahead.core.intent import Prediction
 from ahead.core.scene import Scene
-from ahead.errors import RecordingError
-from ahead.pipeline import Pipeline, Stage
-from ahead.pipeline.items import IntentOut, SceneChanged, SessionEnded, SessionStarted
-from ahead.pipeline.stages import ControllerStage, IntentStage, ResampleStage, RobotStage, TransformStage
-from ahead.plugins import INTENT, ROBOT, IntentPlugin, RobotPlugin
+from ahead.motion.arm import ArmState
+from ahead.pipeline import Collect, Pipeline, SessionState
+from ahead.pipeline.items import EventIn, FrameIn, SelectIn
+from ahead.pipeline.stages import ArmStage, ControlStage, IntentStage, ResampleStage, TransformStage
+from ahead.plugins import INTENT, INTERFACE, ROBOT, IntentModel, Interface, RobotPlugin
 from ahead.protocol.convert import scene_to_msg
 from ahead.protocol.messages import (
     PROTOCOL_VERSION,
-    ControllerMsg,
     Cue,
     Error,
     Hello,
-    RobotMsg,
     SceneMsg,
     Welcome,
     WindowSpec,
 )
 from ahead.recording import Recorder
 from ahead.scene_io import load_scene
+from ahead.server.host import Session
+from ahead.server.wire import arm_to_msg, prediction_to_msg, transition_to_msg
 
 log = logging.getLogger(__name__)
 
 
-@dataclass
-class Session:
-    id: str
-    hello: Hello
-    connection: ServerConnection
-    recorder: Recorder | None
-    started: float = field(default_factory=time.monotonic)
-
-    def record(self, topic: str, message: BaseModel, publish_time_ns: int | None = None) -> None:
-        """Record off the hot path: the write runs after the current turn of the event loop, so a
-        frame's trip to its intent never waits on the disk. Writes and the final close keep their
-        order, since the loop runs callbacks first in, first out."""
-        if self.recorder is not None:
-            asyncio.get_running_loop().call_soon(_write, self.recorder, topic, message, publish_time_ns)
-
-    def close_recording(self) -> None:
-        if self.recorder is not None:
-            asyncio.get_running_loop().call_soon(_close, self.recorder)
-
-
-def _write(recorder: Recorder, topic: str, message: BaseModel, publish_time_ns: int | None) -> None:
-    try:
-        recorder.write(topic, message, publish_time_ns=publish_time_ns)
-    except RecordingError as exc:
-        log.error("recording %s: %s", recorder.path, exc)
-
-
-def _close(recorder: Recorder) -> None:
-    recorder.close()
-    log.info("recording %s closed (%d messages)", recorder.path, recorder.messages_written)
-
-
 class Service:
-    """Use as ``async with Service(config) as service: await service.serve_forever()``."""
+    """Use as ``async with Service(config) as service: await service.serve_forever()``.
+
+    ``collect`` (data collection) runs ahead of the pipeline and owns the scene: it changes per block.
+    """
 
     def __init__(
-        self, config: AheadConfig, *, scene: Scene | None = None, collect: CollectStage | None = None
+        self,
+        config: AheadConfig,
+        *,
+        scene: Scene | None = None,
+        collect: Collect | None = None,
     ) -> None:
         self.config = config
-        # Data-collection mode: the collector runs first and owns the scene (it changes per block).
         self.collect = collect
         if collect is not None:
-            scene = collect.collector.scene
+            scene = collect.scene
         if scene is None:
             scene = load_scene(config.scene) if config.scene is not None else Scene()
-        self.scene = scene
         self.scene_msg: SceneMsg = scene_to_msg(scene)
-        # Headset world -> robot base, for robot plugins (docs/protocol.md, "Units and frames").
-        self.calibration = config.calibration.build()
-        self.intent: IntentPlugin = INTENT.create(config.intent_config())
+        # The one owner of the session's state; headset world -> robot base is its calibration.
+        self.state = SessionState(scene, config.calibration.build())
+        self.intent: IntentModel = INTENT.create(config.intent_config())
+        self.interface: Interface = INTERFACE.create(config.interface_config())
         robot_config = config.robot_config()
         self.robot: RobotPlugin | None = ROBOT.create(robot_config) if robot_config else None
         w = config.window
-        stages: list[Stage] = [
-            *([collect] if collect is not None else []),
-            ResampleStage(w.frames, w.seconds, w.max_gap_s),
-            TransformStage(scene),
-            IntentStage(self.intent, scene),
-        ]
-        # The workspace in robot coordinates: the controller's goals and the simulator's bodies.
-        self.robot_scene = RobotScene.build(scene, self.calibration)
+        control = arm = None
         if self.robot is not None:
-            stages.append(
-                ControllerStage(self.robot_scene, self.intent, config.thresholds, config.controller)
-            )
-            stages.append(RobotStage(self.robot))
-        self.pipeline = Pipeline(stages, sink=self._sink)
+            control = ControlStage(self.state, self.interface, config.thresholds, config.controller)
+            arm = ArmStage(self.robot, self.robot.state_hz)
+        self.pipeline = Pipeline(
+            self.state,
+            resample=ResampleStage(w.frames, w.seconds, w.max_gap_s),
+            transform=TransformStage(),
+            intent=IntentStage(self.intent, self.interface),
+            control=control,
+            arm=arm,
+            collect=collect,
+            sink=self,
+        )
         self.controller: Session | None = None
+        self._sink_session: Session | None = None  # where outputs go: the controller's, until it has ended
         self.observers: set[ServerConnection] = set()
-        self._sink_session: Session | None = None
-        self._sessions: dict[str, Session] = {}  # opened and not yet through the sink's SessionEnded
+        self._sessions: dict[str, Session] = {}  # opened and not yet ended
         self._observer_sends: set[asyncio.Future[None]] = set()
         self._server: Server | None = None
         self._flusher: asyncio.Task[None] | None = None
         # Frame-to-output latencies (ns) of the most recent intents, for benchmarks and `inspect`.
         self.latencies_ns: deque[int] = deque(maxlen=100_000)
-        self.counters = {"frames": 0, "intents": 0, "errors_sent": 0, "sessions": 0}
+        self.counters = {"frames": 0, "intents": 0, "errors_sent": 0, "sessions": 0, "failed_sessions": 0}
+
+    @property
+    def scene(self) -> Scene:
+        return self.state.scene
+
+    @property
+    def robot_scene(self) -> RobotScene:
+        """The workspace in robot coordinates, always the current scene's."""
+        return self.state.robot_scene
+
+    @property
+    def arm(self) -> ArmStage | None:
+        return self.pipeline.arm
 
     # ------------------------------------------------------------------ lifecycle
 
@@ -143,7 +132,7 @@ class Service:
         # out of the collector's reach keeps full collections, and their pauses, short mid-session.
         gc.collect()
         gc.freeze()
-        self.pipeline.start()
+        self.intent.set_scene(self.scene)
         if self.robot is not None:
             await self.robot.start(self.robot_scene)
         self._server = await serve(self)
@@ -168,7 +157,7 @@ class Service:
             self._server.close()
             await self._server.wait_closed()
             self._server = None
-        await self.pipeline.stop()
+        await self.pipeline.drain()
         if self.robot is not None:
             await self.robot.stop()
         for session in self._sessions.values():  # sessions cut short by shutdown
@@ -194,7 +183,39 @@ class Service:
         scheme = "wss" if self.config.server.tls_cert else "ws"
         return f"{scheme}://{self.config.server.host}:{self.port}"
 
-    # ------------------------------------------------------------------ sessions (called by ingest)
+    # ------------------------------------------------------------------ the host of the ingest
+
+    @property
+    def settings(self) -> ServerConfig:
+        return self.config.server
+
+    @property
+    def collecting(self) -> bool:
+        return self.collect is not None
+
+    @property
+    def session_id(self) -> str:
+        return self.controller.id if self.controller is not None else ""
+
+    def count(self, counter: str) -> None:
+        self.counters[counter] = self.counters.get(counter, 0) + 1
+
+    async def frame(self, item: FrameIn) -> None:
+        self.counters["frames"] += 1
+        await self.pipeline.frame(item)
+
+    async def event(self, item: EventIn) -> None:
+        await self.pipeline.event(item)
+
+    async def select(self, item: SelectIn) -> None:
+        await self.pipeline.select(item)
+
+    def controller_client(self) -> str | None:
+        """The connected controller's client name (admission: one controller at a time)."""
+        return self.controller.hello.client if self.controller is not None else None
+
+    def observers_free(self) -> int:
+        return self.config.server.max_observers - len(self.observers)
 
     def welcome(self, session_id: str, role: str) -> Welcome:
         s = self.config.server
@@ -226,67 +247,86 @@ class Service:
                     "protocol": hello.protocol,
                     "server": f"ahead {__version__}",
                     "intent": self.intent.name,
+                    "interface": self.interface.name,
                     "robot": self.robot.name if self.robot else "none",
                     "scene": str(self.config.scene or ""),
                 },
             )
         session = Session(session_id, hello, connection, recorder)
-        self.controller = session
+        self.controller = self._sink_session = session
         self._sessions[session_id] = session
         self.counters["sessions"] += 1
         session.record("/hello", hello)
-        await self.pipeline.submit(SessionStarted(session_id, mirror=hello.handedness == "left"))
         log.info(
             "session %s: controller %r connected (recording to %s)",
             session_id,
             hello.client,
             recorder.path if recorder else "nowhere",
         )
+        try:
+            await self.pipeline.start_session(session_id, mirror=hello.handedness == "left")
+        except BaseException:
+            await self.close_session(session)
+            raise
         return session
 
     async def close_session(self, session: Session) -> None:
         if self.controller is session:
-            self.controller = None
-        await self.pipeline.submit(SessionEnded(session.id))
+            self.controller = None  # another controller may connect from now on
+            try:
+                await self.pipeline.end_session()  # its last transitions still go to its recording
+            finally:
+                if self._sink_session is session:
+                    self._sink_session = None
+        self._sessions.pop(session.id, None)
+        session.close_recording()
         log.info("session %s ended after %.1f s", session.id, time.monotonic() - session.started)
 
-    # ------------------------------------------------------------------ pipeline output
+    def add_observer(self, ws: ServerConnection) -> None:
+        self.observers.add(ws)
 
-    async def _sink(self, item: object) -> None:
-        if isinstance(item, IntentOut):
-            session = self._sink_session
-            data = item.message.model_dump_json()
-            if session is not None:
-                with contextlib.suppress(Exception):  # a closing socket must not stall the pipeline
-                    await session.connection.send(data)
-            # Latency ends when the intent is handed to the controller's socket.
-            self.latencies_ns.append(time.perf_counter_ns() - item.received_ns)
-            self.counters["intents"] += 1
-            if session is not None:
-                session.record("/intent", item.message, publish_time_ns=int(item.message.t * 1e9))
-            self.broadcast_observers(data)
-        elif isinstance(item, SessionStarted):
-            self._sink_session = self._sessions.get(item.session_id)
-        elif isinstance(item, SessionEnded):
-            self._sink_session = None
-            session = self._sessions.pop(item.session_id, None)
-            if session is not None:
-                session.close_recording()
-        elif isinstance(item, SceneChanged):
-            # The scene the ingest checks ids against, and what every client is told.
-            self.scene = item.scene
-            self.scene_msg = scene_to_msg(item.scene)
-            await self._publish(self.scene_msg)
-        elif isinstance(item, Cue | ControllerMsg | RobotMsg | Error):
-            await self._publish(item)
+    def remove_observer(self, ws: ServerConnection) -> None:
+        self.observers.discard(ws)
+
+    # ------------------------------------------------------------------ the pipeline's sink
+
+    async def send_prediction(self, p: Prediction, received_ns: int) -> None:
+        msg = prediction_to_msg(p)
+        data = msg.model_dump_json()
+        session = self._sink_session
+        if session is not None:
+            await _send(session.connection, data)
+        # Latency ends when the intent is handed to the controller's socket.
+        self.latencies_ns.append(time.perf_counter_ns() - received_ns)
+        self.counters["intents"] += 1
+        if session is not None:
+            session.record("/intent", msg, publish_time_ns=int(p.t * 1e9))
+        self.broadcast_observers(data)
+
+    async def send_transition(self, tr: Transition) -> None:
+        await self._publish(transition_to_msg(tr))
+
+    async def send_arm(self, state: ArmState, t: float) -> None:
+        await self._publish(arm_to_msg(state, t, self.state.calibration))
+
+    async def send_scene(self, scene: Scene) -> None:
+        # What the ingest checks ids against is the session state's scene; every client is told.
+        self.scene_msg = scene_to_msg(scene)
+        await self._publish(self.scene_msg)
+
+    async def send_cue(self, cue: Cue) -> None:
+        await self._publish(cue)
+
+    async def send_error(self, error: Error) -> None:
+        self.counters["errors_sent"] += 1
+        await self._publish(error)
 
     async def _publish(self, message: BaseModel) -> None:
         """Send a server message to the controller and the observers, and record it."""
         data = message.model_dump_json()
         session = self._sink_session
         if session is not None:
-            with contextlib.suppress(Exception):  # a closing socket must not stall the pipeline
-                await session.connection.send(data)
+            await _send(session.connection, data)
             session.record(f"/{message.type}", message)  # type: ignore[attr-defined]
         self.broadcast_observers(data)
 
@@ -296,11 +336,12 @@ class Service:
             transport: Any = ws.transport
             if transport is not None and transport.get_write_buffer_size() > 1 << 20:
                 continue
-            task = asyncio.ensure_future(_send_quietly(ws, data))
+            task = asyncio.ensure_future(_send(ws, data))
             self._observer_sends.add(task)
             task.add_done_callback(self._observer_sends.discard)
 
 
-async def _send_quietly(ws: ServerConnection, data: str) -> None:
-    with contextlib.suppress(Exception):
+async def _send(ws: ServerConnection, data: str) -> None:
+    """Send, unless the connection is closing: its reader ends the session (nothing else is hidden)."""
+    with contextlib.suppress(ConnectionClosed):
         await ws.send(data)

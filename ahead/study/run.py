@@ -48,6 +48,9 @@ log = logging.getLogger(__name__)
 CONDITIONS: Final = ("ui", "dwell", "nearest", "ahead")
 LABELS: Final = {"ui": "UI", "dwell": "Dwell", "nearest": "Nearest", "ahead": "AHEAD"}
 MOTION: Final[dict[str, Interface]] = {"ui": "ui", "dwell": "dwell", "nearest": "natural", "ahead": "natural"}
+# Each condition's interface; the UI and Dwell robots go only where the operator selects, so their
+# intent model (shown to the client, never steering) is the cheap Nearest one.
+INTERFACES: Final = {"ui": "ui", "dwell": "dwell", "nearest": "follow", "ahead": "headset"}
 PAPER_REACT: Final = {"React_obj [s]": (3.7, 3.0, 1.5, 0.9), "React_slot [s]": (4.5, 2.3, 2.2, 0.8)}
 
 APPROACH_SPEED_M_S: Final = 0.05  # TCP speed toward the target that counts as moving toward it
@@ -300,18 +303,27 @@ def _react(
 # --------------------------------------------------------------------------------------- running
 
 
+def condition_of(config: AheadConfig) -> str:
+    """The study condition a service config amounts to (its interface; AHEAD for the headset's)."""
+    interface = config.interface.get("type", "headset")
+    return next((c for c, i in INTERFACES.items() if i == interface), "ahead")
+
+
 def study_config(base: AheadConfig, condition: str) -> AheadConfig:
     """The service for one condition: its interface, the simulator on the headset clock, no pacing."""
-    if condition == "ahead" and base.intent.get("type") == "ahead":
-        # One onnxruntime thread: participants run in parallel processes, one per core.
-        intent = {**base.intent, "threads": 1}
+    if condition == "ahead":
+        intent = dict(base.intent)
+        if intent.get("type") == "ahead":
+            # One onnxruntime thread: participants run in parallel processes, one per core.
+            intent["threads"] = 1
     else:
-        intent = {"type": condition}
+        intent = {"type": "nearest"}
     robot = dict(base.robot or {"type": "sim"})
     robot.update({"type": "sim", "clock": "headset", "state_hz": RATE_HZ})
     return base.model_copy(
         update={
             "intent": intent,
+            "interface": {"type": INTERFACES[condition]},
             "robot": robot,
             "server": base.server.model_copy(update={"port": 0, "max_rate_hz": 100_000.0}),
             "recording": base.recording.model_copy(update={"enabled": False}),

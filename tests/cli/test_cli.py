@@ -18,6 +18,7 @@ from ahead.cli import main
 from ahead.client import HeadsetClient
 from ahead.protocol.messages import Frame
 from ahead.recording import Recorder, read_messages, summarize
+from tests.polling import wait_until
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -38,7 +39,7 @@ def test_serve_without_a_reachable_robot_is_a_clear_error(capsys: pytest.Capture
 
 def test_unknown_intent_lists_the_known(capsys: pytest.CaptureFixture[str]) -> None:
     assert main(["serve", "--intent", "psychic"]) == 2
-    assert "available: ahead, dwell, goal, nearest, ui" in capsys.readouterr().err
+    assert "available: ahead, goal, nearest" in capsys.readouterr().err
 
 
 def test_bad_set_flag(capsys: pytest.CaptureFixture[str]) -> None:
@@ -72,7 +73,7 @@ def test_demo_runs_end_to_end_then_replays(tmp_path: Path, capsys: pytest.Captur
     code = main(["demo", "--trials", "1", "--speed", "0", "--out", str(tmp_path)])
     out = capsys.readouterr().out
     assert code == 0, out
-    assert "intent plugin 'ahead'" in out and "MuJoCo UR10e simulator" in out
+    assert "intent model 'ahead', interface 'headset'" in out and "MuJoCo UR10e simulator" in out
     assert "obj_0 -> slot_0" in out and "React" in out and "in its slot" in out
     assert "1/1 objects ended inside their slots" in out
     assert "identical to the recording" in out
@@ -103,6 +104,7 @@ async def _stream(url: str, frames: list[Frame], seconds: float, then: Any = Non
     async with HeadsetClient(url) as client:
         start = time.perf_counter()
         for i, f in enumerate(frames):
+            # paced on purpose, as a 60 Hz headset streams (the sigkill test needs frames over 2.5 s)
             await asyncio.sleep(max(0.0, start + i / 60 - time.perf_counter()))
             await client.send(f)
             if time.perf_counter() - start > seconds:
@@ -111,12 +113,16 @@ async def _stream(url: str, frames: list[Frame], seconds: float, then: Any = Non
             then()  # while the session is still open
 
 
+def _complete_recordings(folder: Path) -> int:
+    return sum(summarize(path).complete for path in folder.glob("*.mcap"))
+
+
 def test_serve_stops_cleanly_on_sigterm(tmp_path: Path, trial_messages: Any) -> None:
     proc, url = _start_server(tmp_path)
     try:
         frames = [m for m in trial_messages if isinstance(m, Frame)]
         asyncio.run(_stream(url, frames, seconds=0.5))
-        time.sleep(0.2)
+        wait_until(lambda: _complete_recordings(tmp_path) == 1, "the server to close the session's recording")
     finally:
         proc.send_signal(signal.SIGTERM)
         _, err = proc.communicate(timeout=10)

@@ -3,18 +3,20 @@
 from __future__ import annotations
 
 import math
+from typing import Any
 
 import numpy as np
 import pytest
 
 from ahead.config import PhaseThresholds, ThresholdsConfig
-from ahead.control.controller import Controller
+from ahead.control.controller import Controller, Transition
 from ahead.control.robot_scene import RobotScene
 from ahead.core.frames import Calibration
 from ahead.core.geometry import quat_from_axis_angle
 from ahead.core.scene import Scene
 from ahead.errors import ControllerError
 from ahead.motion.goals import GraspGoal, HoldGoal, HoverGoal, PlaceGoal
+from ahead.pipeline.state import SessionState
 from ahead.plugins import Interaction, Phase, Steering
 
 SCENE = Scene(
@@ -31,10 +33,37 @@ THRESHOLDS = ThresholdsConfig(
 )
 
 
-def controller(steering: Steering = Steering.GATED) -> Controller:
-    return Controller(
-        RobotScene.build(SCENE, CAL), THRESHOLDS, {Phase.OBJECT: steering, Phase.SLOT: steering}
-    )
+class Rig:
+    """The controller over a session state, changed in the pipeline's order: the controller sees an
+    interaction first, then the state applies it."""
+
+    def __init__(self, steering: Steering) -> None:
+        self.state = SessionState(SCENE, CAL)
+        self.c = Controller(self.state, THRESHOLDS, {Phase.OBJECT: steering, Phase.SLOT: steering})
+
+    def __getattr__(self, name: str) -> Any:
+        return getattr(self.c, name)
+
+    def on_interaction(self, item: Interaction, palm: np.ndarray | None) -> list[Transition]:
+        out = self.c.on_interaction(item, palm)
+        self.state.apply(item)
+        return out
+
+    def on_slot_entry(self, slot_id: str) -> None:
+        self.state.enter_slot(slot_id)
+
+    @property
+    def holding(self) -> str | None:
+        return self.state.holding
+
+    def end_session(self, t: float) -> list[Transition]:
+        out = self.c.end_session(t)
+        self.state.end()
+        return out
+
+
+def controller(steering: Steering = Steering.GATED) -> Rig:
+    return Rig(steering)
 
 
 def test_robot_scene_maps_boxes_through_the_calibration() -> None:

@@ -149,3 +149,19 @@ def test_illegal_transitions_raise() -> None:
 def test_config_defaults_are_the_papers() -> None:
     c = PolicyConfig()
     assert (c.latch, c.switch_s, c.r_nbr, c.neighbours) == (0.65, 0.1, 0.3, 3)
+
+
+def test_commit_p_keeps_a_stale_latch_from_committing() -> None:
+    """A latch outlives its evidence; with ``commit_p`` a commit also needs it probable now."""
+    paper = gated()
+    gate = PhasePolicy(CENTROIDS, 0.08, 0.25, Steering.GATED, PolicyConfig(commit_p=0.95))
+    for p in (paper, gate):
+        p.step(0.0, IDS, probs(b=0.7), palm_at("b", 0.5))  # b latched while the palm is far
+    # the evidence has moved to a (below the latch, so b stays latched); the palm passes near b
+    now = probs(a=0.5, b=0.3)
+    d = paper.step(0.1, IDS, now, palm_at("b", 0.05))
+    assert d is not None and d.state is State.COMMIT and d.target_id == "b"  # the paper's rule commits
+    d = gate.step(0.1, IDS, now, palm_at("b", 0.05))
+    assert d is None or d.state is not State.COMMIT  # the gate waits
+    d = gate.step(0.2, IDS, probs(b=0.97), palm_at("b", 0.05))
+    assert d is not None and d.state is State.COMMIT and d.target_id == "b"  # real evidence commits

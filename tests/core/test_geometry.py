@@ -11,7 +11,9 @@ from ahead.core.geometry import (
     FORWARD,
     FloatArray,
     matrix_to_quat,
+    quat_conjugate,
     quat_from_axis_angle,
+    quat_from_rotvec,
     quat_multiply,
     quat_normalize,
     quat_to_matrix,
@@ -89,6 +91,41 @@ def test_rotate_known_values_and_forward() -> None:
     np.testing.assert_array_equal(FORWARD, [0.0, 0.0, 1.0])
     many = rotate(yaw90, np.eye(3))  # one rotation, many vectors
     np.testing.assert_allclose(many, quat_to_matrix(yaw90).T, atol=1e-15)
+
+
+def test_quat_from_axis_angle_batches_over_angles() -> None:
+    axis = np.array([1.0, -2.0, 0.5])
+    angles = np.linspace(-3.0, 3.0, 12).reshape(3, 4)
+    q = quat_from_axis_angle(axis, angles)
+    assert q.shape == (3, 4, 4)
+    for idx in np.ndindex(angles.shape):
+        np.testing.assert_array_equal(q[idx], quat_from_axis_angle(axis, float(angles[idx])))
+    unit = axis / np.linalg.norm(axis)
+    np.testing.assert_array_equal(quat_from_axis_angle(unit, angles, normalize=False), q)
+    # normalize=False takes the axis as it is: a longer one gives a non-unit quaternion.
+    assert np.linalg.norm(quat_from_axis_angle(2 * unit, 1.0, normalize=False)) > 1.0
+
+
+def test_quat_conjugate_inverts_a_rotation() -> None:
+    rng = np.random.default_rng(6)
+    q = random_quats(rng, 8)
+    v = rng.normal(size=(8, 3))
+    np.testing.assert_allclose(rotate(quat_conjugate(q), rotate(q, v)), v, atol=1e-12)
+    np.testing.assert_allclose(
+        quat_multiply(q, quat_conjugate(q)), np.tile([0, 0, 0, 1.0], (8, 1)), atol=1e-12
+    )
+
+
+def test_quat_from_rotvec_matches_axis_angle_and_zero() -> None:
+    rng = np.random.default_rng(7)
+    axes = quat_normalize(rng.normal(size=(10, 3)))
+    angles = rng.uniform(-np.pi, np.pi, 10)
+    q = quat_from_rotvec(axes * angles[:, None])
+    expected = np.array([quat_from_axis_angle(a, x) for a, x in zip(axes, angles, strict=True)])
+    np.testing.assert_allclose(q, expected, atol=1e-12)
+    np.testing.assert_array_equal(quat_from_rotvec(np.zeros((2, 3))), np.tile([0, 0, 0, 1.0], (2, 1)))
+    tiny = quat_from_rotvec([1e-14, 0.0, 0.0])  # below the cut-off: the small-angle limit
+    np.testing.assert_allclose(tiny, [5e-15, 0.0, 0.0, 1.0], atol=1e-20)
 
 
 # --- slerp_quat ----------------------------------------------------------------------------------------

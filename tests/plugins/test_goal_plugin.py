@@ -12,7 +12,7 @@ from ahead.core.goal import GoalModel, GoalParams
 from ahead.core.scene import MAX_ENTITIES
 from ahead.core.transform import Features
 from ahead.errors import PluginError
-from ahead.plugins import INTENT, Phase, Steering
+from ahead.plugins import INTENT, Phase
 
 
 def reach(t_end: float, start: np.ndarray, goal: np.ndarray, duration: float = 1.0) -> np.ndarray:
@@ -39,9 +39,9 @@ def window(t_end: float, palm: np.ndarray, objects: np.ndarray) -> Features:
     )
 
 
-def test_it_is_registered_and_gated_like_the_learned_model() -> None:
+def test_it_is_registered_as_an_intent_model() -> None:
     plugin = INTENT.create(INTENT.config({"type": "goal"}, "intent"))
-    assert isinstance(plugin, GoalIntent) and plugin.steering(Phase.OBJECT) is Steering.GATED
+    assert isinstance(plugin, GoalIntent) and plugin.name == "goal"
 
 
 @pytest.mark.parametrize("rate", [20.0, 60.0, 120.0])

@@ -7,8 +7,7 @@ from ahead_plugins.intent.nearest import NearestConfig, NearestIntent
 
 from ahead.core.scene import MAX_ENTITIES
 from ahead.core.transform import Features
-from ahead.plugins import Interaction, Phase, Steering
-from ahead.protocol.messages import Event
+from ahead.plugins import Phase
 
 
 def features(
@@ -47,14 +46,3 @@ def test_padding_is_never_chosen() -> None:
     f = features((0.0, 0.0, 0.0), [(1, 0, 0), (2, 0, 0)], [])
     assert plugin.predict(f, Phase.OBJECT).tolist() == [1.0, 0.0]
     assert plugin.predict(f, Phase.SLOT).shape == (0,)
-
-
-def test_as_an_interface_it_follows_objects_and_selects_slots_on_entry() -> None:
-    plugin = NearestIntent(NearestConfig())
-    assert plugin.steering(Phase.OBJECT) is Steering.FOLLOW and plugin.steering(Phase.SLOT) is Steering.SELECT
-    assert plugin.observe(Event(t=1.0, kind="grasp", object_id="a")) == Interaction("grasp", "a", 1.0)
-    assert plugin.selection(Phase.SLOT) is None
-    plugin.observe(Event(t=2.0, kind="slot_entry", slot_id="s2"))
-    assert plugin.selection(Phase.SLOT) == "s2"
-    plugin.observe(Event(t=3.0, kind="release", object_id="a"))
-    assert plugin.selection(Phase.SLOT) is None

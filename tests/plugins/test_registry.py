@@ -2,16 +2,28 @@
 
 from __future__ import annotations
 
-from collections.abc import Sequence
 from typing import Literal
 
 import numpy as np
 import pytest
 from pydantic import ConfigDict
 
+from ahead.control.robot_scene import RobotScene
 from ahead.core.transform import Features
 from ahead.errors import ConfigError, PluginError, PluginNotAvailable
-from ahead.plugins import INTENT, ROBOT, IntentPlugin, Phase, PluginConfig, Registry, RobotPlugin
+from ahead.motion.arm import ArmState
+from ahead.motion.goals import Goal
+from ahead.plugins import (
+    INTENT,
+    INTERFACE,
+    ROBOT,
+    IntentModel,
+    Interface,
+    Phase,
+    PluginConfig,
+    Registry,
+    RobotPlugin,
+)
 
 
 class GoodConfig(PluginConfig):
@@ -19,7 +31,7 @@ class GoodConfig(PluginConfig):
     gain: float = 1.0
 
 
-class Good(IntentPlugin):
+class Good(IntentModel):
     name = "good"
     Config = GoodConfig
 
@@ -27,8 +39,8 @@ class Good(IntentPlugin):
         return np.ones(1)
 
 
-def fresh() -> Registry[IntentPlugin]:
-    return Registry("intent", "ahead.test-no-such-group", IntentPlugin, planned={"later": "lands next month"})
+def fresh() -> Registry[IntentModel]:
+    return Registry("intent", "ahead.test-no-such-group", IntentModel, planned={"later": "lands next month"})
 
 
 def test_builtin_nearest_is_found_through_its_entry_point() -> None:
@@ -37,10 +49,24 @@ def test_builtin_nearest_is_found_through_its_entry_point() -> None:
 
 
 def test_unknown_name_lists_the_known_ones() -> None:
-    with pytest.raises(
-        PluginError, match=r"unknown intent plugin 'nope'; available: ahead, dwell, goal, nearest, ui"
-    ):
+    with pytest.raises(PluginError, match=r"unknown intent plugin 'nope'; available: ahead, goal, nearest"):
         INTENT.get("nope")
+    with pytest.raises(PluginError, match=r"unknown interface plugin 'nope'; available: dwell, follow"):
+        INTERFACE.get("nope")
+
+
+def test_an_interface_must_say_what_it_steers_and_observes() -> None:
+    reg: Registry[Interface] = Registry("interface", "ahead.test-no-such-group", Interface)
+
+    class HalfConfig(PluginConfig):
+        type: Literal["half"] = "half"
+
+    class Half(Interface):
+        name = "half"
+        Config = HalfConfig
+
+    with pytest.raises(PluginError, match="does not implement observe, steering"):
+        reg.register("half", Half)
 
 
 def test_planned_plugins_are_not_available_yet() -> None:
@@ -85,7 +111,7 @@ def test_contract_violations_are_named() -> None:
     with pytest.raises(PluginError, match="must subclass"):
         reg.register("x", NotAPlugin)  # type: ignore[arg-type]
 
-    class Abstract(IntentPlugin):
+    class Abstract(IntentModel):
         name = "abstract"
         Config = GoodConfig
 
@@ -124,15 +150,20 @@ def test_robot_contract() -> None:
     class FakeConfig(PluginConfig):
         type: Literal["fake"] = "fake"
 
-    class Fake(RobotPlugin):
+    class Half(RobotPlugin):
         name = "fake"
         Config = FakeConfig
 
-        async def start(self) -> None: ...
+        async def start(self, scene: RobotScene) -> None: ...
         async def stop(self) -> None: ...
-        async def handle(self, item: object) -> Sequence[object]:
-            return ()
+
+    class Fake(Half):
+        def goal(self, goal: Goal) -> None: ...
+        def state(self) -> ArmState | None:
+            return None
 
     reg: Registry[RobotPlugin] = Registry("robot", "ahead.test-no-such-group", RobotPlugin)
+    with pytest.raises(PluginError, match="does not implement goal, state"):
+        reg.register("fake", Half)
     reg.register("fake", Fake)
     assert reg.names() == ["fake"]

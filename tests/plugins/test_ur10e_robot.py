@@ -3,7 +3,6 @@ operator over a real socket, the preflight refusal, and a protective stop that h
 
 from __future__ import annotations
 
-import asyncio
 from typing import Any
 
 import numpy as np
@@ -12,15 +11,17 @@ import pytest
 from ahead.config import load_config
 from ahead.errors import RobotError
 from ahead.motion.goals import HoverGoal
-from ahead.pipeline.items import GoalOut
 from ahead.server import Service
 from ahead.study.run import TwinOperator
 from ahead.synth.participants import participant
 from ahead.synth.scenes import study_layout
 from ahead.ur.emulator.controller import EmulatedController, EmulatorPorts
+from tests.polling import until
+
+GOAL = HoverGoal(np.array([0.8, -0.3, 0.05]))
 
 
-def _config(ur: EmulatedController, intent: str = "nearest", **extra: Any) -> Any:
+def _config(ur: EmulatedController, interface: str = "headset", **extra: Any) -> Any:
     robot = {
         "type": "ur10e",
         "host": "127.0.0.1",
@@ -31,8 +32,20 @@ def _config(ur: EmulatedController, intent: str = "nearest", **extra: Any) -> An
         **extra,
     }
     return load_config(
-        None, {"server.port": 0, "recording.enabled": False, "intent": {"type": intent}, "robot": robot}
+        None,
+        {
+            "server.port": 0,
+            "recording.enabled": False,
+            "intent": {"type": "nearest"},
+            "interface": {"type": interface},
+            "robot": robot,
+        },
     )
+
+
+def periods(robot: Any) -> int:
+    """How many set-point periods the driver's servo loop has run."""
+    return len(robot.periods_s)
 
 
 async def test_pick_and_place_against_the_emulator() -> None:
@@ -46,8 +59,8 @@ async def test_pick_and_place_against_the_emulator() -> None:
             robot: Any = service.robot
             kinds = [(kind, ident) for _, kind, ident in robot.log]
             tcp = ur.arm.kinematics.fk(ur.arm.q)[0]
-        await asyncio.sleep(0.05)  # a few emulator periods after the driver's stop command
-        assert ur.arm.program is None  # the driver ended its program when the service stopped
+        # the driver ended its program when the service stopped (a few emulator periods later)
+        await until(lambda: ur.arm.program is None, "the program to end")
     assert ("grasped", "obj_2") in kinds and ("placed", "slot_2") in kinds
     assert trial.grasped and trial.placed_at is not None
     # the emulated arm ended where the place retreats to: above slot_2
@@ -58,7 +71,6 @@ async def test_pick_and_place_against_the_emulator() -> None:
 async def test_the_driver_refuses_an_arm_in_protective_stop() -> None:
     async with EmulatedController(EmulatorPorts.ephemeral()) as ur:
         ur.protective_stop()
-        await asyncio.sleep(0.01)
         with pytest.raises(RobotError, match="PROTECTIVE_STOP"):
             async with Service(_config(ur), scene=study_layout()):
                 pass
@@ -70,15 +82,17 @@ async def test_a_protective_stop_mid_motion_holds_until_a_fresh_goal() -> None:
         Service(_config(ur, reconnect_s=[0.1, 0.2]), scene=study_layout()) as service,
     ):
         robot: Any = service.robot
-        await robot.handle(GoalOut(HoverGoal(np.array([0.8, -0.3, 0.05])), 0.0, 0))
-        await asyncio.sleep(0.3)
+        start = ur.arm.q.copy()
+        robot.goal(GOAL)
+        await until(lambda: not np.allclose(ur.arm.q, start, atol=1e-3), "the arm to move")
         ur.protective_stop()
-        await asyncio.sleep(0.3)
+        await until(lambda: robot.status in ("protective_stop", "disconnected"), "the driver to hold")
         held = ur.arm.q.copy()
-        assert robot.status in ("protective_stop", "disconnected")
         ur.dashboard_state.safety_mode = "NORMAL"  # cleared on the pendant
-        await asyncio.sleep(1.0)  # the driver reconnects and re-uploads its program...
-        assert ur.arm.program is not None
+        # the driver reconnects and re-uploads its program...
+        await until(lambda: ur.arm.program is not None and robot.status == "idle", "the reconnect")
+        n = periods(robot)
+        await until(lambda: periods(robot) >= n + 100, "100 set-point periods")
         assert np.allclose(ur.arm.q, held, atol=1e-6)  # ...but the arm waits for a fresh goal
 
 
@@ -88,15 +102,16 @@ async def test_a_lost_connection_is_re_established_and_the_arm_waits_for_a_fresh
         Service(_config(ur, reconnect_s=[0.1, 0.2]), scene=study_layout()) as service,
     ):
         robot: Any = service.robot
-        await robot.handle(GoalOut(HoverGoal(np.array([0.8, -0.3, 0.05])), 0.0, 0))
-        await asyncio.sleep(0.3)
+        start = ur.arm.q.copy()
+        robot.goal(GOAL)
+        await until(lambda: not np.allclose(ur.arm.q, start, atol=1e-3), "the arm to move")
         await ur.rtde.disconnect_clients()  # a pulled cable
-        await asyncio.sleep(1.0)
-        assert any("watchdog" in what for _, what in ur.arm.events)  # the controller stopped the program
-        assert ur.arm.program is not None and robot.status == "idle"  # reconnected, program re-uploaded
+        # the controller's watchdog stops the program, the driver reconnects and re-uploads it
+        await until(lambda: any("watchdog" in what for _, what in ur.arm.events), "the watchdog")
+        await until(lambda: ur.arm.program is not None and robot.status == "idle", "the reconnect")
         held = ur.arm.q.copy()
-        await asyncio.sleep(0.3)
+        n = periods(robot)
+        await until(lambda: periods(robot) >= n + 100, "100 set-point periods")
         assert np.allclose(ur.arm.q, held, atol=1e-6)  # no motion without a fresh goal
-        await robot.handle(GoalOut(HoverGoal(np.array([0.8, -0.3, 0.05])), 0.0, 0))
-        await asyncio.sleep(0.5)
-        assert not np.allclose(ur.arm.q, held, atol=1e-3)  # and a fresh goal moves it again
+        robot.goal(GOAL)
+        await until(lambda: not np.allclose(ur.arm.q, held, atol=1e-3), "a fresh goal to move it")

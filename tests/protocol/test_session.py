@@ -73,6 +73,19 @@ def test_auth_token() -> None:
     assert isinstance(rules(auth_token="tok-12345").receive(hello(auth_token="tok-12345"), 0.0), Accepted)
 
 
+def test_admission_is_decided_here_and_is_fatal() -> None:
+    busy = rules(controller=lambda: "quest-1")
+    r = busy.receive(hello(role="controller"), 0.0)
+    assert isinstance(r, Rejected) and r.fatal and r.error.code == "controller_busy"
+    assert r.error.field == "role" and "quest-1" in r.error.message and busy.state is State.CLOSED
+    assert isinstance(rules(controller=lambda: "quest-1").receive(hello(role="observer"), 0.0), Accepted)
+    full = rules(observers_free=lambda: 0, max_observers=4)
+    r = full.receive(hello(role="observer"), 0.0)
+    assert isinstance(r, Rejected) and r.fatal and r.error.code == "observers_full"
+    assert "4 observers" in r.error.message
+    assert isinstance(rules(observers_free=lambda: 0).receive(hello(role="controller"), 0.0), Accepted)
+
+
 def test_timestamps_may_repeat_but_not_go_back() -> None:
     r = rules()
     r.receive(hello(), 0.0)

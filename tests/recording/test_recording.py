@@ -9,6 +9,7 @@ import signal
 import subprocess
 import sys
 import textwrap
+import threading
 import time
 from pathlib import Path
 from typing import Any
@@ -29,6 +30,7 @@ from ahead.recording import (
     summarize,
 )
 from ahead.recording.reader import _summary_by_scan
+from tests.polling import wait_until
 
 REPO_ROOT = Path(__file__).resolve().parents[2]
 
@@ -289,11 +291,11 @@ def test_flush_is_timed_not_per_message(tmp_path: Path) -> None:
     with Recorder(path2, flush_interval_s=0.05) as rec2:
         rec2.write("/t", Vec3(x=0, y=0, z=0))
         before = path2.stat().st_size
-        time.sleep(0.06)
+        time.sleep(0.06)  # a fixed wait on purpose: the flush is due after 0.05 s of wall time
         rec2.write("/t", Vec3(x=1, y=0, z=0))  # due: this write flushes
         assert path2.stat().st_size > before
         rec2.write("/t", Vec3(x=2, y=0, z=0))
-        time.sleep(0.06)
+        time.sleep(0.06)  # likewise: the idle timer flushes once the interval has passed
         assert rec2.flush_if_due() is True  # idle session: the timer path flushes
         assert len(list(read_messages(path2))) == 3
 
@@ -442,9 +444,16 @@ _CHILD = textwrap.dedent(
         sys.stdout.flush()
         seq += 1
         next_t += period
-        time.sleep(max(0.0, next_t - time.monotonic()))
+        time.sleep(max(0.0, next_t - time.monotonic()))  # the writer's own 200 Hz pace, not a test wait
     """
 )
+
+
+def _read_ticks(stdout: Any, written: list[tuple[int, int]]) -> None:
+    for line in stdout:
+        parts = line.split()
+        if len(parts) == 2:  # the last line may be cut by the kill
+            written.append((int(parts[0]), int(parts[1])))
 
 
 def test_sigkill_leaves_a_file_readable_up_to_the_last_second(tmp_path: Path) -> None:
@@ -460,18 +469,23 @@ def test_sigkill_leaves_a_file_readable_up_to_the_last_second(tmp_path: Path) ->
         assert proc.stdout is not None and proc.stderr is not None
         ready = proc.stdout.readline()
         assert ready == "ready\n", proc.stderr.read()
-        time.sleep(1.7)
+        written: list[tuple[int, int]] = []  # (seq, wall_ns) of each tick the child reports written
+        reader = threading.Thread(target=_read_ticks, args=(proc.stdout, written), daemon=True)
+        reader.start()
+
+        def written_enough() -> bool:  # with a margin over the asserts below (> 150, > 50 a second old)
+            a_second_ago = time.time_ns() - 1_000_000_000
+            return len(written) > 200 and sum(wall_ns <= a_second_ago for _, wall_ns in written) > 75
+
+        # The ticks must age past the flush interval: the wait is on the child's own reported progress.
+        wait_until(lambda: written_enough() or proc.poll() is not None, "ticks over 1 s old", 30.0)
         proc.send_signal(signal.SIGKILL)
         kill_ns = time.time_ns()
         proc.wait(timeout=10)
-        out = proc.stdout.read()
-    assert proc.returncode == -signal.SIGKILL
+        reader.join(timeout=10)
+        err = proc.stderr.read()
+    assert proc.returncode == -signal.SIGKILL, err
 
-    written: list[tuple[int, int]] = []
-    for line in out.splitlines():
-        parts = line.split()
-        if len(parts) == 2:  # the last line may be cut by the kill
-            written.append((int(parts[0]), int(parts[1])))
     assert len(written) > 150, "the child wrote too few messages to test anything"
 
     got = list(read_messages(path))

@@ -13,6 +13,7 @@ from websockets.exceptions import ConnectionClosed
 
 from ahead.client import ClientError, HeadsetClient
 from ahead.protocol.messages import Frame
+from tests.polling import until
 
 pytestmark = pytest.mark.asyncio
 
@@ -143,7 +144,7 @@ async def test_bad_input_is_answered_and_the_connection_survives(
         intent = await next_of(ws, "intent")
         assert intent["t"] == 6.0
         await ws.close()
-        assert service.pipeline.running
+        assert not service.pipeline.failures and not any(service.pipeline.errors.values())
 
 
 async def test_error_echoes_seq(running_service: Any) -> None:
@@ -194,6 +195,7 @@ async def test_rate_limit_drops_the_excess_and_keeps_the_connection(running_serv
             await ws.send(json.dumps(frame_json(1.0 + i / 60)))
         error = await next_of(ws, "error")
         assert error["code"] == "rate_limited"
+        # A fixed wait on purpose: the token bucket refills with wall time (6 tokens in 0.3 s at 20 Hz).
         await asyncio.sleep(0.3)
         await ws.send(json.dumps(frame_json(10.0)))
         while (await next_of(ws, "intent"))["t"] != 10.0:
@@ -215,7 +217,7 @@ async def test_second_controller_is_refused_and_an_observer_is_served(
             await first.wait_for_intents(40)
             await observer.wait_for_intents(40)
             await observer.send(json.dumps(frame_json(1.0)))
-            await asyncio.sleep(0.1)
+            await observer.wait_until(lambda r: bool(r.errors))
         assert [e["code"] for e in observer.received.errors] == ["observer_read_only"]
         assert [i["t"] for i in observer.received.intents] == [i["t"] for i in first.received.intents]
 
@@ -224,7 +226,7 @@ async def test_controller_slot_frees_when_it_disconnects(running_service: Any) -
     async with running_service() as service:
         async with HeadsetClient(service.url, client="first"):
             pass
-        await asyncio.sleep(0.05)
+        await until(lambda: service.controller is None, "the server to free the controller slot")
         async with HeadsetClient(service.url, client="second") as second:
             assert second.received.welcome is not None
 
@@ -261,6 +263,6 @@ async def test_left_handed_session_is_served(running_service: Any, trial_message
                 await client.send_all(frames)
                 await client.wait_for_intents(len(frames))
             got[hand] = [(i["ready"], i["top1"]) for i in client.received.intents]
-            await asyncio.sleep(0.05)
+            await until(lambda: service.controller is None, "the server to free the controller slot")
     assert got["left"] == got["right"]
     assert sum(ready for ready, _ in got["left"]) > 80

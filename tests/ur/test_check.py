@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import asyncio
 import re
 import signal
 import subprocess
@@ -13,6 +12,8 @@ import pytest
 from ahead.cli import main
 from ahead.ur.check import CheckPorts, robot_check
 from ahead.ur.emulator.controller import EmulatedController, EmulatorPorts
+from ahead.ur.safety import SafetyMode
+from tests.polling import until
 
 
 async def test_check_reports_and_approves_a_ready_arm(capsys: pytest.CaptureFixture[str]) -> None:
@@ -28,7 +29,8 @@ async def test_check_refuses_a_stopped_local_arm(capsys: pytest.CaptureFixture[s
     async with EmulatedController(EmulatorPorts.ephemeral()) as ur:
         ur.protective_stop()
         ur.dashboard_state.set_remote(False)
-        await asyncio.sleep(0.02)  # one emulator period: RTDE reports the stop
+        stopped = SafetyMode.PROTECTIVE_STOP
+        await until(lambda: ur.state.get("safety_mode") == stopped, "RTDE to report the stop")
         ports = CheckPorts(ur.rtde.port, ur.dashboard.port, ur.gripper.port)
         assert await robot_check("127.0.0.1", ports) == 1
     out = capsys.readouterr().out

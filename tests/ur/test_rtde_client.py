@@ -20,6 +20,7 @@ from ahead.ur.rtde.codec import (
     SetupOutputsReply,
     StartReply,
 )
+from tests.polling import until
 
 Q = (0.1, -1.5, 1.4, -0.2, 1.57, 0.3)
 
@@ -105,7 +106,7 @@ async def test_in_use_when_two_clients_ask_for_one_register(server: RTDEServer) 
         # the refused recipe claimed nothing: register 25 is still free for the first client
         await first.setup_inputs(["input_double_register_25"])
     # both gone: ownership is released on disconnect
-    await _wait_for(lambda: not server.sessions)
+    await until(lambda: not server.sessions, "the server to drop both sessions")
     async with client(server) as third:
         await third.setup_inputs(["input_double_register_24", "input_double_register_25"])
 
@@ -122,7 +123,9 @@ async def test_inputs_land_in_the_state(server: RTDEServer) -> None:
         recipe = await rtde.setup_inputs(["input_int_register_24", "input_double_register_24"])
         assert recipe.id == 1 and recipe.types == ("INT32", "DOUBLE")
         await rtde.send(recipe, {"input_int_register_24": 3, "input_double_register_24": 1.5})
-        await _wait_for(lambda: server.state.inputs.get("input_double_register_24") == 1.5)
+        await until(
+            lambda: server.state.inputs.get("input_double_register_24") == 1.5, "the input package to land"
+        )
         assert server.state.inputs["input_int_register_24"] == 3
         # and any client can read an input register back as an output
         await rtde.setup_outputs(["input_double_register_24"], 100.0)
@@ -204,11 +207,3 @@ def test_state_checks_types() -> None:
     state.update({"actual_q": [0, 1, 2, 3, 4, 5], "timestamp": 12.0})
     assert state.values["actual_q"] == (0.0, 1.0, 2.0, 3.0, 4.0, 5.0)
     assert state.get("timestamp") == 12.0  # set explicitly: no longer follows the clock
-
-
-async def _wait_for(condition: object, timeout: float = 2.0) -> None:
-    deadline = time.monotonic() + timeout
-    while not condition():  # type: ignore[operator]
-        if time.monotonic() > deadline:
-            pytest.fail("condition not met in time")
-        await asyncio.sleep(0.01)

@@ -11,14 +11,14 @@ from __future__ import annotations
 import asyncio
 import contextlib
 import multiprocessing
-import time
-from collections.abc import Callable, Iterator
+from collections.abc import Iterator
 from multiprocessing.connection import Connection
 from typing import Any
 
 import pytest
 
 from ahead.ur.emulator.rtde_server import ControllerState, RTDEServer
+from tests.polling import wait_until
 
 rtde_receive = pytest.importorskip("rtde_receive")
 rtde_io = pytest.importorskip("rtde_io")
@@ -111,30 +111,21 @@ def emulator() -> Iterator[ProcessEmulator]:
         emu.stop()
 
 
-def wait_for(condition: Callable[[], bool], timeout: float = 3.0) -> bool:
-    deadline = time.monotonic() + timeout
-    while time.monotonic() < deadline:
-        if condition():
-            return True
-        time.sleep(0.01)
-    return condition()
-
-
 def test_receive_interface_reads_the_state(emulator: ProcessEmulator) -> None:
     emulator.set("actual_q", Q)
     emulator.set("actual_TCP_pose", POSE)
     emulator.set("output_int_register_12", 42)
     receiver = rtde_receive.RTDEReceiveInterface("127.0.0.1", 500.0)
     try:
-        assert wait_for(lambda: receiver.getActualQ() == pytest.approx(Q))
+        wait_until(lambda: receiver.getActualQ() == pytest.approx(Q), "the joints to arrive")
         assert receiver.getActualTCPPose() == pytest.approx(POSE)
         assert receiver.getRobotMode() == 7
         assert receiver.getSafetyMode() == 1
         assert receiver.getOutputIntRegister(12) == 42
         emulator.set("actual_q", [0.0] * 6)
-        assert wait_for(lambda: receiver.getActualQ() == pytest.approx([0.0] * 6))
+        wait_until(lambda: receiver.getActualQ() == pytest.approx([0.0] * 6), "the new joints")
         t0 = receiver.getTimestamp()
-        assert wait_for(lambda: receiver.getTimestamp() > t0)
+        wait_until(lambda: receiver.getTimestamp() > t0, "a newer package")
     finally:
         receiver.disconnect()
 
@@ -147,8 +138,8 @@ def test_io_interface_writes_input_registers(emulator: ProcessEmulator) -> None:
             io.setInputDoubleRegister(24, 1.5)
         assert io.setInputDoubleRegister(42, 1.5)
         assert io.setInputIntRegister(43, 7)
-        assert wait_for(lambda: emulator.inputs().get("input_double_register_42") == 1.5)
-        assert wait_for(lambda: emulator.inputs().get("input_int_register_43") == 7)
+        wait_until(lambda: emulator.inputs().get("input_double_register_42") == 1.5, "register 42")
+        wait_until(lambda: emulator.inputs().get("input_int_register_43") == 7, "register 43")
         assert emulator.inputs()["input_int_register_47"] in (49, 50)  # ur_rtde's command tag rides along
     finally:
         io.disconnect()
@@ -160,9 +151,9 @@ def test_receive_and_io_at_once_lower_range(emulator: ProcessEmulator) -> None:
     try:
         assert io.setInputDoubleRegister(18, -2.25)
         assert io.setInputIntRegister(19, 11)
-        assert wait_for(lambda: emulator.inputs().get("input_double_register_18") == -2.25)
-        assert wait_for(lambda: emulator.inputs().get("input_int_register_19") == 11)
-        assert wait_for(lambda: receiver.getTimestamp() > 0)
+        wait_until(lambda: emulator.inputs().get("input_double_register_18") == -2.25, "register 18")
+        wait_until(lambda: emulator.inputs().get("input_int_register_19") == 11, "register 19")
+        wait_until(lambda: receiver.getTimestamp() > 0, "a data package")
     finally:
         io.disconnect()
         receiver.disconnect()

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import asyncio
 import re
 
 import pytest
@@ -10,6 +9,7 @@ import pytest
 from ahead.errors import RobotError
 from ahead.ur.emulator.secondary import ProgramState, SecondaryServer, parse_program
 from ahead.ur.urscript import servo_program, upload_program
+from tests.polling import until
 
 
 def _code(text: str) -> list[str]:
@@ -111,10 +111,7 @@ def test_program_state_streams_and_replaces() -> None:
 async def test_upload_to_emulated_secondary_interface() -> None:
     async with SecondaryServer(port=0) as server:
         await upload_program(servo_program(watchdog_hz=12.5), port=server.port)
-        for _ in range(100):
-            if server.state.running:
-                break
-            await asyncio.sleep(0.01)
+        await until(lambda: server.state.running, "the program to start")
         assert server.state.name == "ahead_servo"
         assert server.state.watchdog_hz == 12.5
         assert server.state.text == servo_program(watchdog_hz=12.5)

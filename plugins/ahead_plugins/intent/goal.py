@@ -16,10 +16,11 @@ import numpy.typing as npt
 from pydantic import Field
 
 from ahead.core.goal import GoalModel, PhaseFilters, goal_features, goal_logits
+from ahead.core.intent import Phase
 from ahead.core.scene import Scene
 from ahead.core.transform import Features
 from ahead.errors import PluginError
-from ahead.plugins import IntentPlugin, Phase, PluginConfig
+from ahead.plugins import IntentModel, PluginConfig
 from ahead_plugins.intent.learned import resolve_model
 
 
@@ -31,7 +32,7 @@ class GoalConfig(PluginConfig):
     )
 
 
-class GoalIntent(IntentPlugin):
+class GoalIntent(IntentModel):
     name = "goal"
     Config = GoalConfig
 

@@ -21,10 +21,11 @@ from pydantic import Field
 
 import ahead
 from ahead.core.goal import PhaseFilters
+from ahead.core.intent import Phase
 from ahead.core.scene import MAX_ENTITIES, OBJECT_DIM, SLOT_DIM, Scene
 from ahead.core.transform import Features
 from ahead.errors import PluginError
-from ahead.plugins import IntentPlugin, Phase, PluginConfig
+from ahead.plugins import IntentModel, PluginConfig
 
 FORMAT = "ahead-intent-onnx"
 VERSION = "1"
@@ -175,7 +176,7 @@ class _Model:
         return probs
 
 
-class AheadIntent(IntentPlugin):
+class AheadIntent(IntentModel):
     """The AHEAD model: GATv2 hand encoder, entity encoder and attention fusion, one model per phase."""
 
     name = "ahead"

@@ -3,8 +3,8 @@
 It is reactive, not anticipatory: all probability goes to the nearest candidate. Distances are taken
 in the head-centric frame, which is a rigid transform of the world, so they equal world distances.
 
-As an interface (IV-B) the robot follows the nearest object frame by frame, and the slot is chosen as
-in Dwell, when the held object enters a slot's region.
+The user study's Nearest condition (IV-B) is this model with the ``follow`` interface: the robot
+follows the nearest object frame by frame and takes the slot the held object enters.
 """
 
 from __future__ import annotations
@@ -14,35 +14,18 @@ from typing import Literal
 import numpy as np
 import numpy.typing as npt
 
+from ahead.core.intent import Phase
 from ahead.core.transform import Features
-from ahead.plugins import IntentPlugin, Interaction, Phase, PluginConfig, Steering
-from ahead.protocol.messages import Event, Select
-from ahead_plugins.intent.selection import SlotEntry
+from ahead.plugins import IntentModel, PluginConfig
 
 
 class NearestConfig(PluginConfig):
     type: Literal["nearest"] = "nearest"
 
 
-class NearestIntent(IntentPlugin):
+class NearestIntent(IntentModel):
     name = "nearest"
     Config = NearestConfig
-
-    def __init__(self, config: PluginConfig) -> None:
-        super().__init__(config)
-        self.slot_entry = SlotEntry()
-
-    def reset(self) -> None:
-        self.slot_entry = SlotEntry()
-
-    def steering(self, phase: Phase) -> Steering:
-        return Steering.FOLLOW if phase is Phase.OBJECT else Steering.SELECT
-
-    def selection(self, phase: Phase) -> str | None:
-        return self.slot_entry.slot if phase is Phase.SLOT else None
-
-    def observe(self, message: Event | Select) -> Interaction | None:
-        return self.slot_entry.observe(message) if isinstance(message, Event) else None
 
     def predict(self, features: Features, phase: Phase) -> npt.NDArray[np.float64]:
         entities, mask = features.candidates(phase)

@@ -5,11 +5,11 @@ Two clocks:
 
 * ``wall`` (serving): a task of its own steps the physics in real time, one control period at a time;
   a late period is caught up, never skipped, so the simulated time always equals the wall time.
-* ``headset`` (replays, the simulated study, CI): the physics follows the frames' timestamps, so a
-  session streamed faster than real time is simulated faster than real time, deterministically.
+* ``headset`` (replays, the simulated study, CI): the physics follows the frames' timestamps
+  (``advance``), so a session streamed faster than real time is simulated faster than real time,
+  deterministically.
 
-``robot`` messages go out at ``state_hz``, stamped in headset time (the latest frame's time plus the
-time since it arrived) so that a client can compare them with its own frames.
+The pipeline's arm stage publishes ``state()`` at ``state_hz`` of headset time.
 """
 
 from __future__ import annotations
@@ -19,7 +19,6 @@ import contextlib
 import logging
 import time
 from collections import deque
-from collections.abc import Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING, Literal
 
@@ -27,15 +26,13 @@ import numpy as np
 from pydantic import Field
 
 from ahead.control.robot_scene import RobotScene
-from ahead.core.geometry import matrix_to_quat
 from ahead.errors import RobotError
 from ahead.motion import ur10e
-from ahead.motion.executor import GripperState, MotionConfig, MotionExecutor, Setpoint
-from ahead.motion.goals import HoldGoal
+from ahead.motion.arm import ArmMotion, ArmState, joints
+from ahead.motion.executor import GripperState, MotionConfig
+from ahead.motion.goals import Goal
 from ahead.motion.kinematics import UR10eKinematics
-from ahead.pipeline.items import GoalOut, IntentOut, SessionEnded, SessionStarted
 from ahead.plugins import PluginConfig, RobotPlugin
-from ahead.protocol.messages import Gripper, Pose, RobotMsg
 
 if TYPE_CHECKING:
     from ahead.sim.world import Mp4Writer, SimWorld
@@ -65,15 +62,13 @@ class SimRobot(RobotPlugin):
         super().__init__(config)
         assert isinstance(config, SimConfig)
         self.cfg = config
+        self.realtime = config.clock == "wall"
+        self.state_hz = config.state_hz
         self.world: SimWorld | None = None
-        self.log: list[tuple[float, str, str]] = []  # (headset time, grasped|grasp_failed|placed, id)
         self._task: asyncio.Task[None] | None = None
         self._t_offset: float | None = None  # headset time - simulated time
-        self._last_frame: tuple[float, float] | None = None  # (headset t, perf_counter at arrival)
-        self._next_state = 0.0
         self._next_video = 0.0
         self._video: Mp4Writer | None = None
-        self._setpoint: Setpoint | None = None
         # Wall clock: how late each control period started, seconds (bench/controller.py reads it).
         self.lateness_s: deque[float] = deque(maxlen=100_000)
         self.ticks = 0
@@ -84,14 +79,14 @@ class SimRobot(RobotPlugin):
         from ahead.sim.model import SimObject, SimSlot  # mujoco only when the simulator is used
         from ahead.sim.world import Mp4Writer, SimWorld
 
-        self.scene = scene
         objects = [SimObject(o.id, _xyz(o.centre), _xyz(o.size), o.yaw) for o in scene.objects if o.upright]
         slots = [SimSlot(s.id, _xyz(s.centre), s.radius) for s in scene.slots]
         q0 = np.array(self.cfg.q0)
         self.world = SimWorld(objects, slots, q0)
         if self.cfg.video is not None:
             self._video = Mp4Writer(self.cfg.video, self.cfg.video_fps, self.cfg.video_size)
-        self.executor = MotionExecutor(self.cfg.motion, UR10eKinematics(), q0)
+        self.kin = UR10eKinematics()
+        self.motion = ArmMotion(self.cfg.motion, self.kin, q0)
         self.dt = 1.0 / self.cfg.motion.control_hz
         if self.cfg.clock == "wall":
             self._task = asyncio.create_task(self._run_wall(), name="sim-robot")
@@ -106,39 +101,46 @@ class SimRobot(RobotPlugin):
             log.info("simulator video: %s (%d frames)", self.cfg.video, self._video.close())
             self._video = None
 
-    # ------------------------------------------------------------------ pipeline
+    # ------------------------------------------------------------------ the arm contract
 
-    async def handle(self, item: object) -> Sequence[object]:
-        if isinstance(item, GoalOut):
-            self.executor.goal(item.goal)
-            return ()
-        if isinstance(item, IntentOut):
-            t = item.message.t
-            self._last_frame = (t, time.perf_counter())
-            if self._t_offset is None:
-                self._t_offset = t - self.sim.time
-            if self.cfg.clock == "headset":
-                self._advance_to(t - self._t_offset)
-            return self._state_due(t)
-        if isinstance(item, SessionStarted):
-            # A new headset, a new clock: re-anchor it to the simulated time at its first frame.
-            self._t_offset, self._last_frame, self._next_state = None, None, 0.0
-        elif isinstance(item, SessionEnded):
-            self.executor.goal(HoldGoal())
-        return ()
+    def goal(self, goal: Goal) -> None:
+        self.motion.goal(goal)
+
+    def new_session(self) -> None:
+        # A new headset, a new clock: re-anchor it to the simulated time at its first frame.
+        self._t_offset = None
+
+    def advance(self, t: float) -> None:
+        if self._t_offset is None:
+            self._t_offset = t - float(self.sim.time)
+            self.motion.time_offset = self._t_offset
+        if self.cfg.clock == "headset":
+            self._advance_to(t - self._t_offset)
+
+    def state(self) -> ArmState:
+        world = self.sim
+        pos, rot = world.tcp()
+        holding = world.holding()
+        return ArmState(
+            q=joints(world.q),
+            tcp_position=np.asarray(pos, dtype=np.float64),
+            tcp_rotation=np.asarray(rot, dtype=np.float64),
+            gripper_width_m=float(world.gripper_width()),
+            gripper_holding=holding is not None,
+            status=self.motion.status,
+            holding_id=holding,
+        )
+
+    @property
+    def log(self) -> list[tuple[float, str, str]]:
+        """(headset time, grasped|grasp_failed|placed|place_failed|aborted, id)."""
+        return self.motion.log
 
     @property
     def sim(self) -> SimWorld:
         if self.world is None:
             raise RobotError("the simulator is not started: start() it first")
         return self.world
-
-    def headset_time(self) -> float:
-        """Now, on the client's clock (the simulated time before the first frame)."""
-        if self._last_frame is None:
-            return float(self.sim.time)
-        t, at = self._last_frame
-        return t + (time.perf_counter() - at) if self.cfg.clock == "wall" else t
 
     # ------------------------------------------------------------------ simulation
 
@@ -166,59 +168,14 @@ class SimRobot(RobotPlugin):
             holding=world.holding() is not None,
             moving=bool(world.gripper_moving()),
         )
-        try:
-            sp = self.executor.tick(np.asarray(world.q), gripper)
-        except RobotError as exc:  # a goal it cannot reach: hold, say why, keep simulating
-            log.error("sim robot: %s; holding", exc)
-            self.executor.goal(HoldGoal())
-            if self._setpoint is None:
-                raise
-            sp = self._setpoint
-        self._setpoint = sp
+        sp = self.motion.tick(np.asarray(world.q), gripper)
         world.set_joint_targets(sp.q, sp.qd)  # the velocity too: no lag behind a moving set-point
         world.set_gripper(sp.gripper_width_m)
         world.advance(self.dt)
-        offset = self._t_offset or 0.0
-        for t, kind, ident in self.executor.events():
-            self.log.append((t + offset, kind, ident))
-            log.info("sim robot: %s %s at t=%.2f", kind, ident, t + offset)
         if self._video is not None and float(world.time) >= self._next_video:
             self._next_video += 1.0 / self.cfg.video_fps
             self._video.write(world.render(*self.cfg.video_size))
 
-    def _state_due(self, t: float) -> Sequence[object]:
-        if t < self._next_state:
-            return ()
-        self._next_state = max(self._next_state + 1.0 / self.cfg.state_hz, t)
-        return (self.state_message(),)
-
-    def state_message(self) -> RobotMsg:
-        world = self.sim
-        cal = self.scene.calibration
-        pos, rot = world.tcp()
-        q_robot = matrix_to_quat(rot)
-        p = cal.point_to_headset(pos)
-        q = cal.rotation_to_headset(q_robot)
-        holding = world.holding()
-        sp = self._setpoint
-        return RobotMsg.model_construct(
-            t=self.headset_time(),
-            joints=_joints(world.q),
-            tcp=Pose.model_construct(
-                position=(float(p[0]), float(p[1]), float(p[2])),
-                rotation=(float(q[0]), float(q[1]), float(q[2]), float(q[3])),
-            ),
-            gripper=Gripper.model_construct(
-                width_m=float(world.gripper_width()), holding=holding is not None
-            ),
-            state=sp.phase if sp is not None else "idle",
-            holding_id=holding,
-        )
-
 
 def _xyz(v: np.ndarray) -> tuple[float, float, float]:
     return (float(v[0]), float(v[1]), float(v[2]))
-
-
-def _joints(q: np.ndarray) -> tuple[float, float, float, float, float, float]:
-    return (float(q[0]), float(q[1]), float(q[2]), float(q[3]), float(q[4]), float(q[5]))

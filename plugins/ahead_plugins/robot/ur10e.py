@@ -14,7 +14,14 @@ When things go wrong the arm holds and nothing resumes by itself:
   a reconnect and a fresh goal;
 * a lost RTDE connection: the controller's watchdog stops the program within 1 / watchdog_hz; the
   driver reconnects with back-off, re-uploads the program and waits for a fresh goal;
-* a set-point the guard refuses: nothing is sent, the driver holds and logs why.
+* a set-point the guard refuses: nothing is sent, the driver holds and logs why;
+* the servo process dies: the controller's watchdog stops the program; the plugin reports the arm
+  disconnected and takes no goal.
+
+The control loop, the gripper loop and their sockets run in a process of their own
+(``ur10e_servo.py``: why a process and not a thread is measured there), so nothing the service does
+(inference, recording, a slow client) delays a set-point. This plugin is the service's side of it:
+goals go down a pipe, the latest measurement comes back.
 """
 
 from __future__ import annotations
@@ -22,35 +29,29 @@ from __future__ import annotations
 import asyncio
 import contextlib
 import logging
-import time
+import logging.handlers
+import multiprocessing as mp
+import multiprocessing.connection
 from collections import deque
-from collections.abc import Sequence
-from typing import TYPE_CHECKING, Literal
+from typing import Any, Literal
 
 import numpy as np
 from pydantic import Field
 
 from ahead.control.robot_scene import RobotScene
-from ahead.core.geometry import matrix_to_quat
 from ahead.errors import RobotError
-from ahead.motion import ur10e
-from ahead.motion.executor import GripperState, MotionConfig, MotionExecutor
-from ahead.motion.goals import HoldGoal
+from ahead.motion.arm import ArmState, joints
+from ahead.motion.executor import MotionConfig
+from ahead.motion.goals import Goal
 from ahead.motion.kinematics import UR10eKinematics
-from ahead.pipeline.items import GoalOut, IntentOut, SessionEnded, SessionStarted
 from ahead.plugins import PluginConfig, RobotPlugin
-from ahead.protocol.messages import Gripper, Pose, RobotMsg
-from ahead.ur.safety import SafetyLimits, SafetyMode, SetpointGuard, preflight
-
-if TYPE_CHECKING:
-    from ahead.ur.robotiq import RobotiqGripper
-    from ahead.ur.rtde.client import RTDEClient
-    from ahead.ur.rtde.codec import Recipe, Value
+from ahead.ur.safety import SafetyLimits
 
 log = logging.getLogger(__name__)
 
-OUTPUTS = ("actual_q", "actual_TCP_pose", "robot_mode", "safety_mode", "runtime_state")
-PLAYING = 2
+START_TIMEOUT_S = 30.0  # the servo process imports, connects, checks and uploads within this
+STOP_TIMEOUT_S = 5.0
+POLL_S = 0.01  # how often the service asks the servo process for its state
 
 
 class UR10eConfig(PluginConfig):
@@ -71,6 +72,12 @@ class UR10eConfig(PluginConfig):
     gripper_speed: int = Field(default=200, ge=0, le=255)
     state_hz: float = Field(default=30.0, gt=0, le=500)
     reconnect_s: tuple[float, float] = Field(default=(0.5, 8.0), description="back-off: first and longest")
+    rt_priority: int | None = Field(
+        default=50,
+        ge=1,
+        le=99,
+        description="SCHED_FIFO priority of the servo process where the OS allows it (null: normal)",
+    )
 
 
 class UR10eRobot(RobotPlugin):
@@ -81,236 +88,169 @@ class UR10eRobot(RobotPlugin):
         super().__init__(config)
         assert isinstance(config, UR10eConfig)
         self.cfg = config
-        self.kin = UR10eKinematics()
-        self.state: dict[str, Value] = {}
+        self.state_hz = config.state_hz
         self.status = "disconnected"  # what the arm is doing, for the robot message
-        self.log: list[tuple[float, str, str]] = []
-        self._task: asyncio.Task[None] | None = None
-        self._gripper_task: asyncio.Task[None] | None = None
-        self._gripper_state = GripperState(ur10e.GRIPPER_STROKE_M, False, False)
-        self._gripper_cmd: float | None = None
-        self._executor: MotionExecutor | None = None
-        self._last_frame: tuple[float, float] | None = None
-        self._next_state = 0.0
-        self._stopping = False
+        self.log: list[tuple[float, str, str]] = []  # (time, grasped|placed|..., id)
         self.periods_s: deque[float] = deque(maxlen=100_000)  # between set-points (bench/servo.py)
+        self.watchdog_trips = 0  # the program stopped under the driver (bench/servo.py)
+        self._fk = UR10eKinematics()
+        self._snapshot: Any = None  # the servo process's latest ``Snapshot``
+        self._process: Any = None
+        self._to_servo: multiprocessing.connection.Connection | None = None
+        self._from_servo: multiprocessing.connection.Connection | None = None
+        self._ready: asyncio.Future[None] | None = None
+        self._listener: logging.handlers.QueueListener | None = None
+        self._stopping = False
+        self._poller: asyncio.Task[None] | None = None
+        self._polled = False  # a poll is out: the next one waits for its reply
 
     # ------------------------------------------------------------------ lifecycle
 
     async def start(self, scene: RobotScene) -> None:
-        from ahead.ur.dashboard import DashboardClient  # the hardware stack only when it is used
-        from ahead.ur.robotiq import RobotiqGripper
+        from ahead_plugins.robot import ur10e_servo
 
-        self.scene = scene
-        cfg = self.cfg
-        async with DashboardClient(cfg.host, cfg.dashboard_port) as dash:
-            remote = await dash.is_in_remote_control()
-        self.rtde: RTDEClient
-        self.setpoints: Recipe
-        self.rtde, self.setpoints = await self._connect_rtde()
-        problems = preflight(self._mode("robot_mode"), self._mode("safety_mode"), remote)
-        if problems:
-            await self.rtde.close()
-            raise RobotError("the UR10e is not ready: " + "; ".join(problems))
-        self.gripper: RobotiqGripper = RobotiqGripper(cfg.host, cfg.gripper_port)
-        await self.gripper.connect()
-        await self.gripper.activate()
-        await self._upload()
-        self._task = asyncio.create_task(self._control(), name="ur10e-control")
-        self._gripper_task = asyncio.create_task(self._gripper_loop(), name="ur10e-gripper")
+        ctx = mp.get_context("spawn")  # a fresh interpreter: no event loop or threads forked warm
+        to_servo_r, self._to_servo = ctx.Pipe(duplex=False)
+        self._from_servo, from_servo_w = ctx.Pipe(duplex=False)
+        logs: Any = ctx.Queue()
+        self._listener = logging.handlers.QueueListener(logs, _Relay(), respect_handler_level=False)
+        self._listener.start()
+        self._process = ctx.Process(
+            target=ur10e_servo.run,
+            args=(self.cfg.model_dump(mode="json"), to_servo_r, from_servo_w, logs),
+            name="ur10e-servo",
+            daemon=True,
+        )
+        self._process.start()
+        to_servo_r.close()
+        from_servo_w.close()
+        loop = asyncio.get_running_loop()
+        self._ready = loop.create_future()
+        loop.add_reader(self._from_servo.fileno(), self._read)
+        try:
+            async with asyncio.timeout(START_TIMEOUT_S):
+                await self._ready
+        except BaseException:
+            await self.stop()
+            raise
+        self._poller = asyncio.create_task(self._poll(), name="ur10e-poll")
+
+    async def _poll(self) -> None:
+        """Ask for the state every POLL_S, one poll at a time (the servo process never pushes)."""
+        while self._to_servo is not None:
+            if not self._polled:
+                try:
+                    self._to_servo.send(("poll",))
+                except OSError:
+                    self._lost()
+                    return
+                self._polled = True
+            await asyncio.sleep(POLL_S)
 
     async def stop(self) -> None:
         self._stopping = True
-        tasks = [t for t in (self._task, self._gripper_task) if t is not None]
-        for task in tasks:
-            task.cancel()
-        if tasks:
-            # Bounded: on Python 3.11 asyncio.wait_for (inside the gripper client) can swallow a
-            # cancellation; the loops also end on their own once they see _stopping.
-            await asyncio.wait(tasks, timeout=2.0)
-        self._task = self._gripper_task = None
-        with contextlib.suppress(Exception):
-            await self.rtde.send(self.setpoints, self._registers(None, command=2))  # end the program
-        with contextlib.suppress(Exception):
-            await self.rtde.close()
-        with contextlib.suppress(Exception):
-            await self.gripper.close()
+        if self._poller is not None:
+            self._poller.cancel()
+            with contextlib.suppress(asyncio.CancelledError):
+                await self._poller
+            self._poller = None
+        if self._to_servo is not None:
+            with contextlib.suppress(OSError):  # the process is already gone
+                self._to_servo.send(("stop",))
+        process = self._process
+        if process is not None:
+            await asyncio.get_running_loop().run_in_executor(None, process.join, STOP_TIMEOUT_S)
+            if process.is_alive():
+                log.error("ur10e: the servo process did not stop within %g s; terminating it", STOP_TIMEOUT_S)
+                process.terminate()
+                process.join(1.0)
+            self._process = None
+        if self._from_servo is not None:
+            self._read()  # what it said last (its final state, its last log lines)
+            with contextlib.suppress(ValueError, OSError):
+                asyncio.get_running_loop().remove_reader(self._from_servo.fileno())
+            self._from_servo.close()
+            self._from_servo = None
+        if self._to_servo is not None:
+            self._to_servo.close()
+            self._to_servo = None
+        if self._listener is not None:
+            self._listener.stop()
+            self._listener = None
+        self.status = "disconnected"
 
-    # ------------------------------------------------------------------ connection
+    def _read(self) -> None:
+        """Everything the servo process has sent (runs on the event loop when its pipe is readable)."""
+        conn = self._from_servo
+        if conn is None:
+            return
+        try:
+            while conn.poll():
+                message = conn.recv()
+                kind = message[0]
+                if kind == "state":
+                    self._polled = False
+                    self._take(message[1])
+                elif kind == "ready":
+                    if self._ready is not None and not self._ready.done():
+                        self._ready.set_result(None)
+                elif kind == "failed" and self._ready is not None and not self._ready.done():
+                    self._ready.set_exception(RobotError(message[1]))
+        except (EOFError, OSError):
+            self._lost()
 
-    async def _connect_rtde(self) -> tuple[RTDEClient, Recipe]:
-        from ahead.ur.rtde.client import RTDEClient
+    def _take(self, snap: Any) -> None:
+        self._snapshot = snap
+        self.status = snap.status
+        self.periods_s.extend(snap.periods_s)
+        self.log.extend(snap.events)
+        self.watchdog_trips = snap.watchdog_trips
 
-        cfg = self.cfg
-        rtde = RTDEClient(cfg.host, cfg.rtde_port)
-        await rtde.connect()
-        await rtde.setup_outputs(list(OUTPUTS), frequency=cfg.motion.control_hz)
-        names = [f"input_double_register_{cfg.setpoint_register + k}" for k in range(6)]
-        setpoints = await rtde.setup_inputs([*names, f"input_int_register_{cfg.command_register}"])
-        await rtde.start()
-        self.state = dict(await rtde.receive(timeout=2.0))
-        return rtde, setpoints
+    def _lost(self) -> None:
+        """The servo process is gone (it crashed or was killed): no more goals, report it."""
+        if self._from_servo is not None:
+            with contextlib.suppress(ValueError, OSError):
+                asyncio.get_running_loop().remove_reader(self._from_servo.fileno())
+        if self._ready is not None and not self._ready.done():
+            self._ready.set_exception(RobotError("the UR10e servo process exited during start-up"))
+        elif not self._stopping:
+            log.error("ur10e: the servo process exited; the controller's watchdog stops the arm")
+        self.status = "disconnected"
+        self._to_servo = None
 
-    async def _upload(self) -> None:
-        from ahead.ur.urscript import servo_program, upload_program
+    # ------------------------------------------------------------------ the arm contract
 
-        cfg = self.cfg
-        program = servo_program(
-            setpoint_register=cfg.setpoint_register,
-            watchdog_register=cfg.command_register,
-            watchdog_hz=cfg.watchdog_hz,
-            gain=cfg.gain,
-            lookahead=cfg.lookahead,
-            dt=1.0 / cfg.motion.control_hz,
+    def goal(self, goal: Goal) -> None:
+        conn = self._to_servo
+        if conn is None:
+            log.warning("ur10e: goal ignored: the arm is not under control (%s)", self.status)
+            return
+        try:
+            conn.send(("goal", goal))
+        except OSError:
+            self._lost()
+
+    def state(self) -> ArmState | None:
+        snap = self._snapshot
+        if snap is None or snap.q is None:
+            return None
+        pos, rot = self._fk.fk(np.array(snap.q))
+        g = snap.gripper
+        return ArmState(
+            q=joints(snap.q),
+            tcp_position=pos,
+            tcp_rotation=rot,
+            gripper_width_m=g.width_m,
+            gripper_holding=g.holding,
+            status=snap.status,
+            holding_id=snap.holding_id,
         )
-        q = np.array(self._measured())
-        # Kick the watchdog with a hold (command 0, set-points = where the arm is) before it is armed.
-        await self.rtde.send(self.setpoints, self._registers(q, command=0))
-        await upload_program(program, host=cfg.host, port=cfg.secondary_port)
-        deadline = time.monotonic() + 3.0
-        while self.state.get("runtime_state") != PLAYING:
-            if time.monotonic() > deadline:
-                raise RobotError("the servo program did not start: check the pendant for an error popup")
-            await self.rtde.send(self.setpoints, self._registers(q, command=0))
-            self.state = dict(await self.rtde.receive(timeout=1.0))
-        self._executor = MotionExecutor(self.cfg.motion, self.kin, q)
-        self.guard = SetpointGuard(self.cfg.safety, self.cfg.motion.dt, self.kin)
-        self.guard.reset(q)
-        self.status = "idle"
-        log.info("ur10e: servo program playing; control loop at %.0f Hz", self.cfg.motion.control_hz)
 
-    def _registers(self, q: Sequence[float] | np.ndarray | None, *, command: int) -> dict[str, Value]:
-        """The input package: six set-points (``None``: where the arm is) and the command/watchdog kick."""
-        cfg = self.cfg
-        if q is None:
-            q = self._measured()
-        values: dict[str, Value] = {f"input_int_register_{cfg.command_register}": command}
-        values |= {f"input_double_register_{cfg.setpoint_register + k}": float(q[k]) for k in range(6)}
-        return values
 
-    def _mode(self, name: str) -> int:
-        value = self.state.get(name)
-        if not isinstance(value, int):
-            raise RobotError(f"no {name} from the controller yet")
-        return value
+class _Relay(logging.Handler):
+    """Hands the servo process's log records to this process's loggers of the same name."""
 
-    def _measured(self) -> list[float]:
-        q = self.state.get("actual_q")
-        if not isinstance(q, tuple):
-            raise RobotError("no joint state from the controller yet")
-        return [float(v) for v in q]
-
-    # ------------------------------------------------------------------ control
-
-    async def _control(self) -> None:
-        backoff = self.cfg.reconnect_s[0]
-        while not self._stopping:
-            try:
-                await self._servo()
-            except RobotError as exc:
-                self._executor, self.status = None, "disconnected"
-                log.error(
-                    "ur10e: %s; reconnecting in %.1f s (motion resumes only on a fresh goal)", exc, backoff
-                )
-                with contextlib.suppress(Exception):
-                    await self.rtde.close()
-                await asyncio.sleep(backoff)
-                backoff = min(2 * backoff, self.cfg.reconnect_s[1])
-                try:
-                    self.rtde, self.setpoints = await self._connect_rtde()
-                    if self._mode("safety_mode") != SafetyMode.NORMAL:
-                        raise RobotError(f"safety mode {self.state['safety_mode']}: clear it on the pendant")
-                    await self._upload()
-                    backoff = self.cfg.reconnect_s[0]
-                except (RobotError, OSError) as again:
-                    log.error("ur10e: reconnect failed: %s", again)
-
-    async def _servo(self) -> None:
-        """The loop: one RTDE output package in, one set-point out, until something goes wrong."""
-        last = time.perf_counter()
-        while True:
-            self.state = dict(await self.rtde.receive(timeout=0.5))
-            now = time.perf_counter()
-            self.periods_s.append(now - last)
-            last = now
-            if self._mode("safety_mode") != SafetyMode.NORMAL:
-                self.status = "protective_stop"
-                raise RobotError(f"safety mode {self.state['safety_mode']} (protective stop?): holding")
-            if self.state.get("runtime_state") != PLAYING:
-                raise RobotError("the servo program stopped (watchdog or pendant)")
-            ex = self._executor
-            if ex is None:
-                continue
-            q = np.array(self._measured())
-            sp = ex.tick(q, self._gripper_state)
-            try:
-                target = self.guard.check(sp.q)
-            except RobotError as exc:
-                # Nothing is sent; the motion layer restarts from where the arm is, with no goal.
-                log.error("ur10e: set-point refused: %s; holding until a fresh goal", exc)
-                self._executor = MotionExecutor(self.cfg.motion, self.kin, q)
-                self.guard.reset(q)
-                await self.rtde.send(self.setpoints, self._registers(q, command=0))
-                continue
-            await self.rtde.send(self.setpoints, self._registers(target, command=1))
-            self.status = sp.phase
-            self._gripper_cmd = sp.gripper_width_m
-            for t, kind, ident in ex.events():
-                self.log.append((t, kind, ident))
-
-    async def _gripper_loop(self) -> None:
-        sent: float | None = None
-        while not self._stopping:
-            with contextlib.suppress(RobotError):
-                cmd = self._gripper_cmd
-                if cmd is not None and cmd != sent:
-                    await self.gripper.move(
-                        width_m=min(max(cmd, 0.0), ur10e.GRIPPER_STROKE_M),
-                        speed=self.cfg.gripper_speed,
-                        force=self.cfg.gripper_force,
-                    )
-                    sent = cmd
-                status = await self.gripper.status()
-                self._gripper_state = GripperState(status.width_m, status.grasp_detected, status.moving)
-            await asyncio.sleep(0.02)
-
-    # ------------------------------------------------------------------ pipeline
-
-    async def handle(self, item: object) -> Sequence[object]:
-        if isinstance(item, GoalOut):
-            if self._executor is None:
-                log.warning("ur10e: goal ignored: the arm is not under control (%s)", self.status)
-            else:
-                self._executor.goal(item.goal)
-            return ()
-        if isinstance(item, IntentOut):
-            self._last_frame = (item.message.t, time.perf_counter())
-            if item.message.t >= self._next_state and self.state:
-                self._next_state = item.message.t + 1.0 / self.cfg.state_hz
-                return (self.state_message(),)
-            return ()
-        if isinstance(item, SessionStarted):
-            self._next_state = 0.0
-        elif isinstance(item, SessionEnded) and self._executor is not None:
-            self._executor.goal(HoldGoal())  # the operator left: hold and drop what is queued
-        return ()
-
-    def state_message(self) -> RobotMsg:
-        cal = self.scene.calibration
-        q = self._measured()
-        pos, rot = self.kin.fk(np.array(q))
-        p = cal.point_to_headset(pos)
-        quat = cal.rotation_to_headset(matrix_to_quat(rot))
-        t = self._last_frame[0] + (time.perf_counter() - self._last_frame[1]) if self._last_frame else 0.0
-        g = self._gripper_state
-        return RobotMsg.model_construct(
-            t=t,
-            joints=(q[0], q[1], q[2], q[3], q[4], q[5]),
-            tcp=Pose.model_construct(
-                position=(float(p[0]), float(p[1]), float(p[2])),
-                rotation=(float(quat[0]), float(quat[1]), float(quat[2]), float(quat[3])),
-            ),
-            gripper=Gripper.model_construct(width_m=g.width_m, holding=g.holding),
-            state=self.status,
-            holding_id=self._executor.holding_id if self._executor is not None else None,
-        )
+    def emit(self, record: logging.LogRecord) -> None:
+        logger = logging.getLogger(record.name)
+        if logger.isEnabledFor(record.levelno):
+            logger.handle(record)

@@ -1,0 +1,156 @@
+"""``ahead serve``, ``replay``, ``inspect``, ``demo`` and ``protocol-docs``: the service, its recordings
+and its protocol.
+
+They live here rather than in ahead/server, ahead/recording or ahead/protocol because importing any
+module of those packages runs their ``__init__``, which loads the service, the MCAP reader and writer,
+or the pydantic messages: ``ahead --help`` would take 0.1-0.6 s longer. The handlers import what they run.
+"""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+from typing import TYPE_CHECKING, Any
+
+from ahead import __version__
+from ahead.cli_support import add_config_flags, load_service_config, stop_on_signals
+
+if TYPE_CHECKING:
+    from ahead.config import AheadConfig
+
+
+def add_parsers(sub: Any) -> None:
+    """Register serve, replay, inspect and demo on the ``ahead`` sub-parser."""
+    serve = sub.add_parser("serve", help="run the service: WebSocket ingest, intent prediction, robot")
+    add_config_flags(serve)
+    serve.add_argument("--robot", help="robot plugin: sim or ur10e (default from config: none)")
+    serve.add_argument("--bind", help="address the service listens on (default 127.0.0.1)")
+    serve.add_argument("--host", help="the robot controller's address (with --robot ur10e)")
+    serve.add_argument("--port", type=int, help="port to bind (default 8765; 0 = any free port)")
+    serve.add_argument("--auth-token", help="token clients must send in hello")
+    serve.add_argument("--insecure", action="store_true", help="allow a non-loopback bind without a token")
+    serve.add_argument("--tls-cert", type=Path, help="PEM certificate (serves wss://)")
+    serve.add_argument("--tls-key", type=Path, help="PEM private key of --tls-cert")
+    serve.add_argument("--record-dir", type=Path, help="where session recordings go (default recordings/)")
+    serve.add_argument("--no-record", action="store_true", help="do not record sessions")
+    serve.set_defaults(func=_serve)
+
+    replay = sub.add_parser("replay", help="stream a recorded session to a server, as the headset did")
+    replay.add_argument("file", type=Path)
+    where = replay.add_mutually_exclusive_group(required=True)
+    where.add_argument("--url", help="server to replay into, e.g. ws://127.0.0.1:8765")
+    where.add_argument(
+        "--serve",
+        action="store_true",
+        help="start a service in this process (with the recording's scene) and replay into it",
+    )
+    replay.add_argument(
+        "--speed", type=float, default=1.0, help="1 = real time, 4 = four times faster, 0 = unpaced"
+    )
+    replay.add_argument("--auth-token", help="token for a server that requires one")
+    add_config_flags(replay)
+    replay.set_defaults(func=_replay)
+
+    inspect = sub.add_parser("inspect", help="summarise a recording")
+    inspect.add_argument("file", type=Path)
+    inspect.set_defaults(func=_inspect)
+
+    demo = sub.add_parser(
+        "demo",
+        help="service + MuJoCo robot + simulated operator over WebSocket: a timeline, then a replay check",
+    )
+    add_config_flags(demo)
+    demo.add_argument("--trials", type=int, default=3, help="objects to move (the study layout has 6)")
+    demo.add_argument(
+        "--speed", type=float, default=1.0, help="1 = real time; 0 = as fast as possible (simulated clock)"
+    )
+    demo.add_argument("--out", type=Path, help="keep the demo recording in this folder")
+    demo.add_argument(
+        "--participant",
+        default="random:7",
+        help="the simulated operator: p1..p5 (the training participants) or random:SEED (an unseen one)",
+    )
+    demo.set_defaults(func=_demo)
+
+
+def add_protocol_docs(sub: Any) -> None:
+    """Register protocol-docs (separately: ``ahead --help`` lists it last)."""
+    docs = sub.add_parser("protocol-docs", help="write docs/protocol.md and docs/protocol.schema.json")
+    docs.add_argument("--out", type=Path, default=Path("docs"))
+    docs.add_argument("--check", action="store_true", help="fail if the files are out of date")
+    docs.set_defaults(func=_protocol_docs)
+
+
+def _serve(args: argparse.Namespace) -> int:
+    import asyncio
+
+    return asyncio.run(_serve_until_stopped(load_service_config(args)))
+
+
+async def _serve_until_stopped(config: AheadConfig) -> int:
+    from ahead.server import Service
+
+    service = Service(config)
+    async with service:
+        print(
+            f"AHEAD {__version__} serving on {service.url} (intent: {service.intent.name}, "
+            f"robot: {service.robot.name if service.robot else 'none'}); Ctrl-C to stop",
+            flush=True,
+        )
+        await stop_on_signals().wait()  # installed once serving: a signal during start-up aborts it
+    print("stopped", flush=True)
+    return 0
+
+
+def _replay(args: argparse.Namespace) -> int:
+    import asyncio
+
+    return asyncio.run(_replay_into(args))
+
+
+async def _replay_into(args: argparse.Namespace) -> int:
+    from ahead.replay import replay
+
+    if args.url:
+        result = await replay(
+            args.file, args.url, speed=args.speed, auth_token=args.auth_token, progress=True
+        )
+    else:
+        from ahead.server import Service
+
+        defaults = {"server.port": 0, "recording.enabled": False, "scene": str(args.scene or args.file)}
+        async with Service(load_service_config(args, defaults)) as service:
+            result = await replay(args.file, service.url, speed=args.speed, progress=True)
+    print(
+        f"sent {result.sent} messages ({result.frames} frames) in {result.wall_s:.2f} s; "
+        f"received {len(result.received.intents)} intents, {len(result.received.errors)} errors"
+    )
+    for err in result.received.errors[:5]:
+        print(f"  error {err['code']} at {err['field']}: {err['message']}")
+    if result.recorded_intents:
+        print(result.compare().describe())
+    return 0
+
+
+def _inspect(args: argparse.Namespace) -> int:
+    from ahead.recording import format_summary, summarize
+
+    print(format_summary(summarize(args.file)))
+    return 0
+
+
+def _demo(args: argparse.Namespace) -> int:
+    import asyncio
+
+    from ahead.demo import run_demo
+
+    config = load_service_config(args)
+    return asyncio.run(
+        run_demo(config, trials=args.trials, speed=args.speed, out=args.out, who=args.participant)
+    )
+
+
+def _protocol_docs(args: argparse.Namespace) -> int:
+    from ahead.protocol.docs import write_docs
+
+    return write_docs(args.out, check=args.check)

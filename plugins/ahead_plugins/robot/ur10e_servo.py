@@ -1,0 +1,385 @@
+"""The UR10e servo loop in a process of its own (``ahead_plugins.robot.ur10e`` starts it).
+
+A separate process, not a thread: at 500 Hz a set-point is due every 2 ms, and in one CPython process
+the service's own work (inference, JSON, recording) holds the interpreter for longer than that; a
+thread then waits for it (measured: set-point jitter p99 4-7 ms and watchdog trips under a serving
+session, bench/servo.py). Here the loop owns its sockets (RTDE, dashboard, gripper) and its event
+loop, and talks to the service over two pipes:
+
+* in: ``("goal", Goal)``, ``("poll",)`` and ``("stop",)``;
+* out: ``("ready",)`` or ``("failed", why)`` once, then one ``("state", Snapshot)`` per poll.
+
+The service pulls the state (a poll, then the reply) instead of the loop pushing it: a pushed stream
+fills the pipe whenever the service is busy for a while, and the loop would then block in ``send``
+and miss its watchdog (measured: a 5 s busy spell in the service tripped it). With one reply per poll
+the pipe never holds more than one snapshot, so the loop never waits on the service.
+
+Logs go to the service through a queue (``logging.handlers.QueueHandler``), so they appear in its log.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import contextlib
+import logging
+import logging.handlers
+import multiprocessing.connection
+import os
+import time
+from collections import deque
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+
+from ahead.errors import RobotError
+from ahead.motion import ur10e
+from ahead.motion.arm import ArmMotion
+from ahead.motion.executor import GripperState
+from ahead.motion.kinematics import UR10eKinematics
+from ahead.ur.safety import SafetyMode, SetpointGuard, preflight
+
+if TYPE_CHECKING:
+    import multiprocessing.queues
+
+    from ahead.ur.robotiq import RobotiqGripper
+    from ahead.ur.rtde.client import RTDEClient
+    from ahead.ur.rtde.codec import Recipe, Value
+    from ahead_plugins.robot.ur10e import UR10eConfig
+
+log = logging.getLogger("ahead_plugins.robot.ur10e")
+
+OUTPUTS = ("actual_q", "actual_TCP_pose", "robot_mode", "safety_mode", "runtime_state")
+PLAYING = 2
+MAX_PERIODS = 50_000  # set-point periods kept between polls (100 s at 500 Hz)
+
+
+@dataclass
+class Snapshot:
+    """What the service learns of the arm: the latest measurement, and what happened since the last."""
+
+    q: tuple[float, ...] | None
+    status: str
+    controlled: bool
+    holding_id: str | None
+    gripper: GripperState
+    periods_s: list[float] = field(default_factory=list)
+    events: list[tuple[float, str, str]] = field(default_factory=list)
+    watchdog_trips: int = 0
+
+
+def run(
+    config: dict[str, Any],
+    inbox: multiprocessing.connection.Connection,
+    outbox: multiprocessing.connection.Connection,
+    logs: multiprocessing.queues.Queue[logging.LogRecord],
+) -> None:
+    """The process's entry point."""
+    from ahead_plugins.robot.ur10e import UR10eConfig
+
+    root = logging.getLogger()
+    root.handlers[:] = [logging.handlers.QueueHandler(logs)]
+    root.setLevel(logging.INFO)
+    cfg = UR10eConfig.model_validate(config)
+    realtime(cfg.rt_priority)
+    servo = Servo(cfg, inbox, outbox)
+    asyncio.run(servo.main())
+
+
+def realtime(priority: int | None) -> None:
+    """Run this process under the real-time FIFO scheduler at ``priority``, where the OS allows it
+    (Linux with CAP_SYS_NICE or an rtprio limit, as robot PCs are set up); else say why and go on."""
+    if priority is None:
+        return
+    try:
+        os.sched_setscheduler(0, os.SCHED_FIFO, os.sched_param(priority))
+    except (AttributeError, PermissionError, OSError) as exc:
+        log.warning(
+            "ur10e: no real-time priority for the servo loop (%s); set-points may jitter under load. "
+            "Allow it with `ulimit -r %d` (limits.conf rtprio) or run with CAP_SYS_NICE",
+            exc,
+            priority,
+        )
+    else:
+        log.info("ur10e: servo loop at real-time priority %d (SCHED_FIFO)", priority)
+
+
+class Servo:
+    def __init__(
+        self,
+        config: UR10eConfig,
+        inbox: multiprocessing.connection.Connection,
+        outbox: multiprocessing.connection.Connection,
+    ) -> None:
+        self.cfg = config
+        self.inbox, self.outbox = inbox, outbox
+        self.kin = UR10eKinematics()
+        self.outputs: dict[str, Value] = {}  # the latest RTDE output package
+        self.status = "disconnected"
+        self.motion: ArmMotion | None = None  # made at the first upload; restarted at every other
+        self._controlled = False  # the program plays and the motion layer takes goals
+        self._gripper_state = GripperState(ur10e.GRIPPER_STROKE_M, False, False)
+        self._gripper_cmd: float | None = None
+        self._stopping = False
+        self._stop = asyncio.Event()
+        self._q: tuple[float, ...] | None = None
+        self._periods: deque[float] = deque(maxlen=MAX_PERIODS)
+        self._events_sent = 0
+        self._trips = 0
+
+    async def main(self) -> None:
+        loop = asyncio.get_running_loop()
+        loop.add_reader(self.inbox.fileno(), self._read_inbox)
+        try:
+            await self._connect_all()
+        except Exception as exc:
+            why = str(exc) if isinstance(exc, RobotError) else f"{type(exc).__name__}: {exc}"
+            if not isinstance(exc, RobotError | OSError):
+                log.exception("ur10e: start-up failed")
+            self.outbox.send(("failed", why))
+            return
+        self.outbox.send(("ready",))
+        tasks = [
+            asyncio.create_task(self._control(), name="ur10e-control"),
+            asyncio.create_task(self._gripper_loop(), name="ur10e-gripper"),
+        ]
+        try:
+            await self._stop.wait()
+        finally:
+            self._stopping = True
+            for task in tasks:
+                task.cancel()
+            # Bounded: on Python 3.11 asyncio.wait_for (inside the gripper client) can swallow a
+            # cancellation; the loops also end on their own once they see _stopping.
+            await asyncio.wait(tasks, timeout=2.0)
+            await self._shutdown()
+            loop.remove_reader(self.inbox.fileno())
+
+    def _read_inbox(self) -> None:
+        try:
+            while self.inbox.poll():
+                message = self.inbox.recv()
+                if message[0] == "goal":
+                    if self.motion is None or not self._controlled:
+                        log.warning("ur10e: goal ignored: the arm is not under control (%s)", self.status)
+                    else:
+                        self.motion.goal(message[1])
+                elif message[0] == "poll":
+                    self._reply()
+                elif message[0] == "stop":
+                    self._stop.set()
+        except EOFError:  # the service is gone: stop the arm
+            log.error("ur10e: the service closed its pipe; stopping the arm")
+            self._stop.set()
+            asyncio.get_running_loop().remove_reader(self.inbox.fileno())
+
+    def _publish(self, q: np.ndarray | None) -> None:
+        """Keep the latest measurement for the next poll."""
+        if q is not None:
+            self._q = tuple(float(v) for v in q)
+
+    def _reply(self) -> None:
+        """Answer a poll: the latest measurement, and what happened since the last reply."""
+        log_ = self.motion.log if self.motion is not None else []
+        snap = Snapshot(
+            q=self._q,
+            status=self.status,
+            controlled=self._controlled,
+            holding_id=self.motion.holding_id if self.motion is not None else None,
+            gripper=self._gripper_state,
+            periods_s=list(self._periods),
+            events=log_[self._events_sent :],
+            watchdog_trips=self._trips,
+        )
+        self._events_sent = len(log_)
+        self._periods.clear()
+        self.outbox.send(("state", snap))
+
+    async def _connect_all(self) -> None:
+        from ahead.ur.dashboard import DashboardClient  # the hardware stack only when it is used
+        from ahead.ur.robotiq import RobotiqGripper
+
+        cfg = self.cfg
+        async with DashboardClient(cfg.host, cfg.dashboard_port) as dash:
+            remote = await dash.is_in_remote_control()
+        self.rtde: RTDEClient
+        self.setpoints: Recipe
+        self.rtde, self.setpoints = await self._connect_rtde()
+        problems = preflight(self._mode("robot_mode"), self._mode("safety_mode"), remote)
+        if problems:
+            await self.rtde.close()
+            raise RobotError("the UR10e is not ready: " + "; ".join(problems))
+        self.gripper: RobotiqGripper = RobotiqGripper(cfg.host, cfg.gripper_port)
+        await self.gripper.connect()
+        await self.gripper.activate()
+        await self._upload()
+
+    async def _shutdown(self) -> None:
+        """End the program and close the sockets; a socket already gone is nothing to report."""
+        with contextlib.suppress(RobotError, OSError):
+            await self.rtde.send(self.setpoints, self._registers(None, command=2))  # end the program
+        with contextlib.suppress(OSError):
+            await self.rtde.close()
+        with contextlib.suppress(RobotError, OSError):
+            await self.gripper.close()
+
+    # ------------------------------------------------------------------ connection
+
+    async def _connect_rtde(self) -> tuple[RTDEClient, Recipe]:
+        from ahead.ur.rtde.client import RTDEClient
+
+        cfg = self.cfg
+        rtde = RTDEClient(cfg.host, cfg.rtde_port)
+        await rtde.connect()
+        await rtde.setup_outputs(list(OUTPUTS), frequency=cfg.motion.control_hz)
+        names = [f"input_double_register_{cfg.setpoint_register + k}" for k in range(6)]
+        setpoints = await rtde.setup_inputs([*names, f"input_int_register_{cfg.command_register}"])
+        await rtde.start()
+        self.outputs = dict(await rtde.receive(timeout=2.0))
+        return rtde, setpoints
+
+    async def _upload(self) -> None:
+        from ahead.ur.urscript import servo_program, upload_program
+
+        cfg = self.cfg
+        program = servo_program(
+            setpoint_register=cfg.setpoint_register,
+            watchdog_register=cfg.command_register,
+            watchdog_hz=cfg.watchdog_hz,
+            gain=cfg.gain,
+            lookahead=cfg.lookahead,
+            dt=1.0 / cfg.motion.control_hz,
+        )
+        q = np.array(self._measured())
+        # Kick the watchdog with a hold (command 0, set-points = where the arm is) before it is armed.
+        await self.rtde.send(self.setpoints, self._registers(q, command=0))
+        await upload_program(program, host=cfg.host, port=cfg.secondary_port)
+        deadline = time.monotonic() + 3.0
+        while self.outputs.get("runtime_state") != PLAYING:
+            if time.monotonic() > deadline:
+                raise RobotError("the servo program did not start: check the pendant for an error popup")
+            await self.rtde.send(self.setpoints, self._registers(q, command=0))
+            self.outputs = dict(await self.rtde.receive(timeout=1.0))
+        if self.motion is None:
+            self.motion = ArmMotion(self.cfg.motion, self.kin, q)
+        else:
+            self.motion.restart(q)  # from where the arm is, with no goal: motion needs a fresh one
+        self.guard = SetpointGuard(self.cfg.safety, self.cfg.motion.dt, self.kin)
+        self.guard.reset(q)
+        self.status = "idle"
+        self._controlled = True
+        self._publish(q)
+        log.info("ur10e: servo program playing; control loop at %.0f Hz", self.cfg.motion.control_hz)
+
+    def _registers(self, q: Sequence[float] | np.ndarray | None, *, command: int) -> dict[str, Value]:
+        """The input package: six set-points (``None``: where the arm is) and the command/watchdog kick."""
+        cfg = self.cfg
+        if q is None:
+            q = self._measured()
+        values: dict[str, Value] = {f"input_int_register_{cfg.command_register}": command}
+        values |= {f"input_double_register_{cfg.setpoint_register + k}": float(q[k]) for k in range(6)}
+        return values
+
+    def _mode(self, name: str) -> int:
+        value = self.outputs.get(name)
+        if not isinstance(value, int):
+            raise RobotError(f"no {name} from the controller yet")
+        return value
+
+    def _measured(self) -> list[float]:
+        q = self.outputs.get("actual_q")
+        if not isinstance(q, tuple):
+            raise RobotError("no joint state from the controller yet")
+        return [float(v) for v in q]
+
+    # ------------------------------------------------------------------ control
+
+    async def _control(self) -> None:
+        backoff = self.cfg.reconnect_s[0]
+        while not self._stopping:
+            try:
+                await self._servo()
+            except RobotError as exc:
+                self._controlled = False
+                if self.status != "protective_stop":
+                    self.status = "disconnected"
+                self._publish(None)
+                log.error(
+                    "ur10e: %s; reconnecting in %.1f s (motion resumes only on a fresh goal)", exc, backoff
+                )
+                with contextlib.suppress(OSError):
+                    await self.rtde.close()
+                await asyncio.sleep(backoff)
+                backoff = min(2 * backoff, self.cfg.reconnect_s[1])
+                try:
+                    self.rtde, self.setpoints = await self._connect_rtde()
+                    if self._mode("safety_mode") != SafetyMode.NORMAL:
+                        mode = self.outputs["safety_mode"]
+                        raise RobotError(f"safety mode {mode}: clear it on the pendant")
+                    await self._upload()
+                    backoff = self.cfg.reconnect_s[0]
+                except (RobotError, OSError) as again:
+                    log.error("ur10e: reconnect failed: %s", again)
+
+    async def _servo(self) -> None:
+        """The loop: one RTDE output package in, one set-point out, until something goes wrong."""
+        last = time.perf_counter()
+        while True:
+            self.outputs = dict(await self.rtde.receive(timeout=0.5))
+            now = time.perf_counter()
+            self._periods.append(now - last)
+            last = now
+            if self._mode("safety_mode") != SafetyMode.NORMAL:
+                self.status = "protective_stop"
+                raise RobotError(f"safety mode {self.outputs['safety_mode']} (protective stop?): holding")
+            if self.outputs.get("runtime_state") != PLAYING:
+                self._trips += 1
+                raise RobotError("the servo program stopped (watchdog or pendant)")
+            motion = self.motion
+            q = np.array(self._measured())
+            if motion is None or not self._controlled:
+                self._publish(q)
+                continue
+            sp = motion.tick(q, self._gripper_state)
+            try:
+                target = self.guard.check(sp.q)
+            except RobotError as exc:
+                # Nothing is sent; the motion layer restarts from where the arm is, with no goal.
+                log.error("ur10e: set-point refused: %s; holding until a fresh goal", exc)
+                motion.restart(q)
+                self.guard.reset(q)
+                await self.rtde.send(self.setpoints, self._registers(q, command=0))
+                self._publish(q)
+                continue
+            await self.rtde.send(self.setpoints, self._registers(target, command=1))
+            self.status = sp.phase
+            self._gripper_cmd = sp.gripper_width_m
+            self._publish(q)
+
+    async def _gripper_loop(self) -> None:
+        """Send the gripper its new command and read its state, every 20 ms. A failure is logged when
+        it starts and when it clears (not 50 times a second), and the motion layer keeps the last
+        state it had."""
+        sent: float | None = None
+        failing: str | None = None
+        while not self._stopping:
+            try:
+                cmd = self._gripper_cmd
+                if cmd is not None and cmd != sent:
+                    await self.gripper.move(
+                        width_m=min(max(cmd, 0.0), ur10e.GRIPPER_STROKE_M),
+                        speed=self.cfg.gripper_speed,
+                        force=self.cfg.gripper_force,
+                    )
+                    sent = cmd
+                status = await self.gripper.status()
+                self._gripper_state = GripperState(status.width_m, status.grasp_detected, status.moving)
+                if failing is not None:
+                    log.info("ur10e: the gripper answers again")
+                    failing = None
+            except RobotError as exc:
+                if str(exc) != failing:
+                    log.error("ur10e: gripper: %s (retrying every 20 ms)", exc)
+                    failing = str(exc)
+            await asyncio.sleep(0.02)
