@@ -96,17 +96,3 @@ class ArmMotion:
     @property
     def holding_id(self) -> str | None:
         return self.executor.holding_id
-
-    def state(self, q: npt.ArrayLike, gripper: GripperState, status: str | None = None) -> ArmState:
-        """The arm's state from a joint measurement (forward kinematics for the TCP)."""
-        qq = joints(q)
-        pos, rot = self.kin.fk(np.array(qq))
-        return ArmState(
-            q=qq,
-            tcp_position=pos,
-            tcp_rotation=rot,
-            gripper_width_m=gripper.width_m,
-            gripper_holding=gripper.holding,
-            status=status if status is not None else self.status,
-            holding_id=self.holding_id,
-        )

@@ -38,8 +38,6 @@ class SelectIn:
     received_ns: int
 
 
-ClientIn = FrameIn | EventIn | SelectIn
-
 
 class Sink(Protocol):
     """Where the pipeline's outputs go (the service: the controller's socket, observers, recording)."""

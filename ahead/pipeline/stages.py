@@ -66,14 +66,12 @@ class IntentStage:
     def __init__(self, model: IntentModel, interface: Interface) -> None:
         self.model = model
         self.interface = interface
-        self._phase = Phase.OBJECT  # the phase the model's per-phase state was last used for
 
     def start(self, state: SessionState) -> None:
         """A new session, or a new scene: the model and the interface start afresh."""
         self.model.set_scene(state.scene)
         self.model.reset()
         self.interface.reset()
-        self._phase = state.phase
 
     def predict(self, features: Features, palm: FloatArray, state: SessionState) -> Prediction:
         """``palm``: the window's newest palm in the headset world frame (the controller gates on it)."""

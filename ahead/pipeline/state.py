@@ -74,10 +74,9 @@ class SessionState:
 
     # ------------------------------------------------------------------ reading
 
-    def candidates(self, phase: Phase | None = None) -> tuple[str, ...]:
-        """The ids of ``phase``'s candidates (default: the current phase), in scene order."""
-        p = self.phase if phase is None else phase
-        return self.scene.object_ids if p is Phase.OBJECT else self.scene.slot_ids
+    def candidates(self) -> tuple[str, ...]:
+        """The ids of the current phase's candidates, in scene order."""
+        return self.scene.object_ids if self.phase is Phase.OBJECT else self.scene.slot_ids
 
     def _reset(self) -> None:
         self.phase, self.holding, self.slot_entry = Phase.OBJECT, None, None

@@ -61,7 +61,6 @@ class Snapshot:
 
     q: tuple[float, ...] | None
     status: str
-    controlled: bool
     holding_id: str | None
     gripper: GripperState
     periods_s: list[float] = field(default_factory=list)
@@ -185,7 +184,6 @@ class Servo:
         snap = Snapshot(
             q=self._q,
             status=self.status,
-            controlled=self._controlled,
             holding_id=self.motion.holding_id if self.motion is not None else None,
             gripper=self._gripper_state,
             periods_s=list(self._periods),
