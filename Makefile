@@ -4,7 +4,7 @@ VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 
-.PHONY: demo test test-all lint docs bench weights heldout eval study clean
+.PHONY: demo test test-all lint docs bench weights heldout eval study web clean
 
 $(STAMP): pyproject.toml
 	@test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
@@ -88,6 +88,12 @@ eval: $(STAMP) $(DATA)/dataset.json
 # The simulated user study (IV-B): 15 participants x 4 interfaces, report in bench/results/study.
 study: $(STAMP)
 	$(BIN)/ahead study --participants 15 --trials 6 --jobs 2 --out bench/results/study
+
+# The browser client (web/, three.js): bundle it into the package (ahead/web/dist, committed, so users need
+# no Node) and run its unit tests. Needs Node 20 and npm.
+web:
+	cd web && npm ci && npm run build
+	node --test web/test/
 
 clean:
 	rm -rf $(VENV) .pytest_cache .mypy_cache .ruff_cache recordings

@@ -10,6 +10,7 @@ import ipaddress
 import json
 from pathlib import Path
 from typing import Any
+from urllib.parse import urlsplit
 
 import numpy as np
 import yaml
@@ -33,6 +34,11 @@ def _is_loopback(host: str) -> bool:
         return False
 
 
+def _is_origin(origin: str) -> bool:
+    parts = urlsplit(origin)
+    return parts.scheme in ("http", "https") and bool(parts.hostname) and parts.path in ("", "/")
+
+
 class _Strict(BaseModel):
     model_config = ConfigDict(extra="forbid", frozen=True)
 
@@ -48,11 +54,22 @@ class ServerConfig(_Strict):
     max_rate_hz: float = Field(default=400.0, gt=0, description="sustained messages/s per connection")
     max_observers: int = Field(default=4, ge=0)
     hello_timeout_s: float = Field(default=10.0, gt=0, description="connections that stay silent are closed")
+    allowed_origins: list[str] = Field(
+        default_factory=list,
+        description="browser pages on other origins (scheme://host[:port]) that may open the WebSocket; "
+        "the page this service serves and native clients (no Origin) always may",
+    )
 
     @model_validator(mode="after")
     def _check_security(self) -> ServerConfig:
         if (self.tls_cert is None) != (self.tls_key is None):
             raise ValueError("tls_cert and tls_key go together: set both or neither")
+        for origin in self.allowed_origins:
+            if not _is_origin(origin):
+                raise ValueError(
+                    f"allowed_origins: {origin!r} is not an origin; write scheme://host[:port], "
+                    "e.g. https://192.168.1.20:8443"
+                )
         if not _is_loopback(self.host) and self.auth_token is None and not self.insecure:
             raise ValueError(
                 f"binding {self.host} exposes the robot to the network: set server.auth_token "

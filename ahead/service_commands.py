@@ -14,9 +14,11 @@ from typing import TYPE_CHECKING, Any
 
 from ahead import __version__
 from ahead.cli_support import add_config_flags, load_service_config, stop_on_signals
+from ahead.errors import AheadError
 
 if TYPE_CHECKING:
     from ahead.config import AheadConfig
+    from ahead.server import Service
 
 
 def add_parsers(sub: Any) -> None:
@@ -31,6 +33,12 @@ def add_parsers(sub: Any) -> None:
     serve.add_argument("--insecure", action="store_true", help="allow a non-loopback bind without a token")
     serve.add_argument("--tls-cert", type=Path, help="PEM certificate (serves wss://)")
     serve.add_argument("--tls-key", type=Path, help="PEM private key of --tls-cert")
+    serve.add_argument(
+        "--tls",
+        choices=["auto"],
+        help="auto: make (once) and use a self-signed certificate for this machine's LAN addresses "
+        "(https:// and wss://, what a headset's WebXR page needs; kept in ~/.local/share/ahead/tls)",
+    )
     serve.add_argument("--record-dir", type=Path, help="where session recordings go (default recordings/)")
     serve.add_argument("--no-record", action="store_true", help="do not record sessions")
     serve.set_defaults(func=_serve)
@@ -84,7 +92,23 @@ def add_protocol_docs(sub: Any) -> None:
 def _serve(args: argparse.Namespace) -> int:
     import asyncio
 
+    if args.tls == "auto":
+        if args.tls_cert or args.tls_key:
+            raise AheadError("--tls auto makes its own certificate: drop --tls-cert/--tls-key, or --tls")
+        from ahead.server.tls import auto_certificate
+
+        made = auto_certificate()
+        print(f"{'made' if made.created else 'using'} the self-signed certificate {made.cert}", flush=True)
+        args.tls_cert, args.tls_key = made.cert, made.key
     return asyncio.run(_serve_until_stopped(load_service_config(args)))
+
+
+def serve_banner(service: Service) -> str:
+    """The page URL(s) to open on the headset, with the token in the fragment: printed, never logged."""
+    from ahead.server.web import banner
+
+    cfg = service.settings
+    return banner(cfg.host, service.port, tls=cfg.tls_cert is not None, token=cfg.auth_token)
 
 
 async def _serve_until_stopped(config: AheadConfig) -> int:
@@ -97,6 +121,7 @@ async def _serve_until_stopped(config: AheadConfig) -> int:
             f"robot: {service.robot.name if service.robot else 'none'}); Ctrl-C to stop",
             flush=True,
         )
+        print(serve_banner(service), flush=True)
         await stop_on_signals().wait()  # installed once serving: a signal during start-up aborts it
     print("stopped", flush=True)
     return 0

@@ -38,7 +38,6 @@ class SelectIn:
     received_ns: int
 
 
-
 class Sink(Protocol):
     """Where the pipeline's outputs go (the service: the controller's socket, observers, recording)."""
 

@@ -11,12 +11,15 @@ from __future__ import annotations
 import asyncio
 import contextlib
 import logging
+import re
 import time
+from typing import Any
 
 from pydantic import BaseModel
 from websockets.asyncio.server import Server, ServerConnection
 from websockets.asyncio.server import serve as ws_serve
 from websockets.exceptions import ConnectionClosed
+from websockets.http11 import Request, Response
 
 from ahead.pipeline import StageFailed
 from ahead.pipeline.items import EventIn, FrameIn, SelectIn
@@ -26,6 +29,7 @@ from ahead.protocol.messages import Error, Event, Frame, Hello, Select
 from ahead.protocol.session import Accepted, ConnectionRules
 from ahead.server.host import Host, Session
 from ahead.server.tls import server_context
+from ahead.server.web import StaticSite, forbidden_origin, origin_allowed
 
 log = logging.getLogger(__name__)
 
@@ -33,10 +37,30 @@ log = logging.getLogger(__name__)
 # get a polite error from ConnectionRules and the connection stays open.
 HARD_LIMIT_FACTOR = 4
 
+_TOKEN_FIELD = re.compile(r'("auth_token"\s*:\s*")[^"]*')
 
-async def serve(service: Host) -> Server:
+
+async def serve(service: Host, site: StaticSite | None = None) -> Server:
+    """Listen: WebSocket upgrades go to a ``_Connection``, other requests get the browser client's files
+    (*site*, default the package's ``ahead/web/dist``)."""
     cfg = service.settings
     ssl = server_context(cfg.tls_cert, cfg.tls_key) if cfg.tls_cert and cfg.tls_key else None
+    site = site or StaticSite()
+
+    def process_request(ws: ServerConnection, request: Request) -> Response | None:
+        if "websocket" not in request.headers.get("Upgrade", "").lower():
+            return site.respond(request.method, request.path)
+        origin = request.headers.get("Origin")
+        if not origin_allowed(origin, request.headers.get("Host"), cfg.allowed_origins):
+            assert origin is not None
+            log.warning(
+                "refused a WebSocket from a page on %r: not this service's page nor in "
+                "server.allowed_origins",
+                origin,
+            )
+            service.count("refused_origins")
+            return forbidden_origin(origin)
+        return None
 
     async def handler(ws: ServerConnection) -> None:
         await _Connection(service, ws).run()
@@ -46,9 +70,28 @@ async def serve(service: Host) -> Server:
         cfg.host,
         cfg.port,
         ssl=ssl,
+        process_request=process_request,
         max_size=max(cfg.max_message_bytes * HARD_LIMIT_FACTOR, 1 << 20),
         compression=None,  # per-message deflate costs latency on every 2 KB frame
+        logger=_Redacting(logging.getLogger("websockets.server"), cfg.auth_token),
     )
+
+
+class _Redacting(logging.LoggerAdapter[logging.Logger]):
+    """websockets' logger with the auth token blanked out: at DEBUG it logs every frame, hello included."""
+
+    def __init__(self, logger: logging.Logger, secret: str | None) -> None:
+        super().__init__(logger, None)
+        self.secret = secret
+
+    def log(self, level: int, msg: object, *args: object, **kwargs: Any) -> None:
+        if not self.isEnabledFor(level):
+            return
+        if self.secret:
+            text = str(msg) % args if args else str(msg)
+            if self.secret in text or '"auth_token"' in text:  # a frame's text may be cut mid-token
+                msg, args = _TOKEN_FIELD.sub(r"\1<token>", text.replace(self.secret, "<token>")), ()
+        self.logger.log(level, msg, *args, **kwargs)
 
 
 class _Connection:

@@ -47,6 +47,11 @@ def test_bad_set_flag(capsys: pytest.CaptureFixture[str]) -> None:
     assert "KEY=VALUE" in capsys.readouterr().err
 
 
+def test_tls_auto_and_a_given_certificate_conflict(capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["serve", "--tls", "auto", "--tls-cert", "c.pem", "--tls-key", "k.pem"]) == 2
+    assert "--tls auto makes its own certificate" in capsys.readouterr().err
+
+
 def test_inspect(tmp_path: Path, capsys: pytest.CaptureFixture[str], trial_messages: Any) -> None:
     path = tmp_path / "r.mcap"
     with Recorder(path) as rec:

@@ -1,0 +1,122 @@
+// A small observer client of the AHEAD protocol (docs/protocol.md): same-origin WebSocket, hello,
+// dispatch by message type, reconnect with back-off after a dropped socket.
+export const VERSION = '0.1.0';
+export const PROTOCOL = '1.2';
+const TYPES = ['welcome', 'scene', 'intent', 'controller', 'robot', 'cue', 'error'];
+// Fatal errors that a retry cannot fix: stop reconnecting and show them.
+const FINAL = new Set(['unsupported_version', 'auth_failed']);
+
+/** Settings from the URL fragment: #token=...&ws=ws://host:port/ (ws: only for development). */
+export function fragmentParams(hash) {
+  const params = new URLSearchParams((hash || '').replace(/^#/, ''));
+  return { token: params.get('token'), ws: params.get('ws') };
+}
+
+export function defaultUrl(loc) {
+  return `${loc.protocol === 'https:' ? 'wss' : 'ws'}://${loc.host}/`;
+}
+
+export class AheadClient {
+  constructor({ url, token = null, role = 'observer', trackingHz = 60, minDelay = 500, maxDelay = 10000 } = {}) {
+    this.url = url;
+    this.token = token;
+    this.role = role;
+    this.trackingHz = trackingHz;
+    this.minDelay = minDelay;
+    this.maxDelay = maxDelay;
+    this.delay = minDelay;
+    this.handlers = new Map();
+    this.ws = null;
+    this.state = 'idle'; // idle | connecting | open | session | closed | stopped
+    this.stopped = false;
+    this.connections = 0;
+    this.lastError = null;
+    this._timer = null;
+  }
+
+  /** on('welcome' | 'scene' | ... | 'state', fn): handlers get the parsed message (or the state). */
+  on(type, fn) {
+    if (!this.handlers.has(type)) this.handlers.set(type, []);
+    this.handlers.get(type).push(fn);
+    return this;
+  }
+
+  _emit(type, arg) {
+    for (const fn of this.handlers.get(type) || []) {
+      try {
+        fn(arg);
+      } catch (err) {
+        console.error(`ahead: ${type} handler failed`, err);
+      }
+    }
+  }
+
+  _setState(state) {
+    this.state = state;
+    this._emit('state', state);
+  }
+
+  hello() {
+    const msg = { type: 'hello', protocol: PROTOCOL, client: `ahead-web ${VERSION}`, tracking_hz: this.trackingHz, role: this.role };
+    if (this.token) msg.auth_token = this.token;
+    return msg;
+  }
+
+  connect() {
+    this.stopped = false;
+    clearTimeout(this._timer);
+    this._setState('connecting');
+    let ws;
+    try {
+      ws = new WebSocket(this.url);
+    } catch (err) {
+      this.lastError = { code: 'connect_failed', message: String(err) };
+      this._scheduleReconnect();
+      return;
+    }
+    this.ws = ws;
+    ws.onopen = () => {
+      this.connections += 1;
+      this._setState('open');
+      ws.send(JSON.stringify(this.hello()));
+    };
+    ws.onmessage = (ev) => {
+      let msg;
+      try {
+        msg = JSON.parse(ev.data);
+      } catch {
+        return;
+      }
+      if (msg.type === 'welcome') {
+        this.delay = this.minDelay; // a session: back-off starts over
+        this._setState('session');
+      }
+      if (msg.type === 'error') {
+        this.lastError = msg;
+        if (msg.fatal && FINAL.has(msg.code)) this.stopped = true;
+      }
+      if (TYPES.includes(msg.type)) this._emit(msg.type, msg);
+      else this._emit('other', msg);
+    };
+    ws.onclose = () => {
+      if (this.ws !== ws) return;
+      this.ws = null;
+      if (this.stopped) this._setState('stopped');
+      else this._scheduleReconnect();
+    };
+    ws.onerror = () => {}; // onclose follows
+  }
+
+  _scheduleReconnect() {
+    this._setState('closed');
+    const wait = this.delay * (0.8 + 0.4 * Math.random());
+    this.delay = Math.min(this.maxDelay, this.delay * 2);
+    this._timer = setTimeout(() => this.connect(), wait);
+  }
+
+  close() {
+    this.stopped = true;
+    clearTimeout(this._timer);
+    if (this.ws) this.ws.close();
+  }
+}
