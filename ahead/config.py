@@ -25,7 +25,8 @@ from ahead.plugins import INTENT, INTERFACE, ROBOT, PluginConfig
 DEFAULT_CONFIG = Path(__file__).resolve().parent.parent / "configs" / "default.yaml"
 
 
-def _is_loopback(host: str) -> bool:
+def is_loopback(host: str) -> bool:
+    """``localhost`` or a loopback address (a bind that only this machine can reach)."""
     if host == "localhost":
         return True
     try:
@@ -70,7 +71,7 @@ class ServerConfig(_Strict):
                     f"allowed_origins: {origin!r} is not an origin; write scheme://host[:port], "
                     "e.g. https://192.168.1.20:8443"
                 )
-        if not _is_loopback(self.host) and self.auth_token is None and not self.insecure:
+        if not is_loopback(self.host) and self.auth_token is None and not self.insecure:
             raise ValueError(
                 f"binding {self.host} exposes the robot to the network: set server.auth_token "
                 "(and give it to the headset) or pass --insecure"

@@ -22,6 +22,8 @@ from urllib.parse import unquote, urlsplit
 from websockets.datastructures import Headers
 from websockets.http11 import Response
 
+from ahead.config import is_loopback
+
 # The browser client, built by `make web` into the package (pyproject ships it as package data).
 DIST = Path(__file__).resolve().parent.parent / "web" / "dist"
 
@@ -184,15 +186,6 @@ def lan_addresses() -> list[str]:
     return [str(ip) for ip in sorted(usable)]
 
 
-def _is_loopback(host: str) -> bool:
-    if host == "localhost":
-        return True
-    try:
-        return ipaddress.ip_address(host).is_loopback
-    except ValueError:
-        return False
-
-
 def headset_urls(
     bind: str, port: int, *, tls: bool, token: str | None, lan: Sequence[str] | None = None
 ) -> list[str]:
@@ -203,7 +196,7 @@ def headset_urls(
     """
     scheme = "https" if tls else "http"
     fragment = f"#token={token}" if token else ""
-    if _is_loopback(bind):
+    if is_loopback(bind):
         hosts = ["127.0.0.1" if bind != "::1" else "[::1]"]
     elif bind in ("0.0.0.0", "::", ""):
         hosts = list(lan_addresses() if lan is None else lan) or ["127.0.0.1"]
@@ -218,7 +211,7 @@ def banner(bind: str, port: int, *, tls: bool, token: str | None, lan: Sequence[
     It goes to the terminal only (print), never to a logger: it carries the token.
     """
     urls = headset_urls(bind, port, tls=tls, token=token, lan=lan)
-    if _is_loopback(bind):
+    if is_loopback(bind):
         return f"browser client: {urls[0]}"
     lines = ["open on the headset:"]
     for url in urls:
