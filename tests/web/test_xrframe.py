@@ -1,0 +1,49 @@
+"""The browser client's WebXR -> protocol frame (web/src/xrframe.js) is a valid frame to the server,
+and its palm is the injected hand's, through the service's own decoding (run with Node)."""
+
+from __future__ import annotations
+
+import json
+import shutil
+import subprocess
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from ahead.protocol.codec import decode
+from ahead.protocol.convert import frame_to_sample
+from ahead.protocol.messages import Frame
+
+ROOT = Path(__file__).resolve().parent.parent.parent
+SCRIPT = """
+import { frameFromXR } from './web/src/xrframe.js';
+const hand = Array.from({ length: 25 }, (_, i) => [0.1 + 0.01 * i, 1.0 + 0.002 * i, -0.4 - 0.003 * i]);
+const viewer = { position: [0.0, 1.55, 0.1], orientation: [0, Math.sin(0.2), 0, Math.cos(0.2)] };
+const first = frameFromXR(10.0, hand, viewer);
+const lost = frameFromXR(10.02, null, viewer, first.joints);
+console.log(JSON.stringify({ hand, frames: [first, lost] }));
+"""
+
+
+@pytest.fixture(scope="module")
+def produced() -> dict:
+    node = shutil.which("node")
+    if node is None:
+        pytest.skip("no node on PATH: the browser client's pure functions run under Node 20")
+    out = subprocess.run(
+        [node, "--input-type=module", "-e", SCRIPT], cwd=ROOT, capture_output=True, text=True, check=True
+    )
+    return dict(json.loads(out.stdout))
+
+
+def test_the_client_frame_is_valid_and_its_palm_is_the_injected_one(produced: dict) -> None:
+    first, lost = (decode(json.dumps(f)) for f in produced["frames"])
+    assert isinstance(first, Frame) and isinstance(lost, Frame)
+    hand = np.array(produced["hand"])  # WebXR frame: x right, y up, -z forward
+    palm_xr = (hand[0] + hand[11]) / 2  # wrist and middle proximal
+    sample = frame_to_sample(first)
+    palm_unity = np.array(first.joints[0])
+    assert np.allclose(palm_unity, palm_xr * [1, 1, -1])
+    assert first.tracked and not lost.tracked
+    assert sample.t == pytest.approx(10.0)
