@@ -49,7 +49,9 @@ async def test_a_failing_stage_ends_the_session_with_a_fatal_error(
         ws2 = await open_raw(service.url)
         assert json.loads(await ws2.recv())["type"] == "welcome"
         await ws2.close()
-    [recording, *_] = sorted((tmp_path / "recordings").glob("*.mcap"))
-    summary = summarize(recording)
-    assert summary.errors == {"internal_error": 1}
-    assert "SESSION FAILED: stage 'intent' failed" in format_summary(summary)
+    # two recordings (the failed session, the next one), named by the second and a random id
+    summaries = [summarize(p) for p in (tmp_path / "recordings").glob("*.mcap")]
+    assert sorted(len(s.errors) for s in summaries) == [0, 1]
+    [failed] = [s for s in summaries if s.errors]
+    assert failed.errors == {"internal_error": 1}
+    assert "SESSION FAILED: stage 'intent' failed" in format_summary(failed)

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import asyncio
 import json
+import os
 from pathlib import Path
 from typing import Any
 
@@ -21,7 +22,9 @@ from ahead.synth.scripted import scripted_trials
 
 CHROMIUM = Path("/usr/bin/chromium")
 ROOT = Path(__file__).resolve().parents[2]
-SCREENSHOT = ROOT / "bench" / "results" / "web" / "observer.png"
+# The CI artefact (gitignored; AHEAD_ARTIFACTS moves it). bench/results/web/observer.png is the copy
+# the docs show, refreshed by hand from it.
+SCREENSHOT = Path(os.environ.get("AHEAD_ARTIFACTS", ROOT / "test-artifacts")) / "observer.png"
 ARGS = ["--no-sandbox", "--use-gl=swiftshader", "--enable-unsafe-swiftshader"]
 
 pytestmark = pytest.mark.asyncio
