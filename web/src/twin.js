@@ -5,6 +5,7 @@ import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import { unityToXrPosition, unityToXrQuaternion, unityToXrPose } from './frames.js';
 import { fkFrames, basePoseFromTcp, TCP_OFFSET_M, GRIPPER_STROKE_M } from './kinematics.js';
+import { HandView } from './hand.js';
 
 const AMBER = new THREE.Color(0xffb000); // the controller's preview candidates
 const GREEN = new THREE.Color(0x22c55e); // the committed / grasped / placed target (the paper's green)
@@ -53,11 +54,17 @@ export class Twin {
     sun.position.set(1, 3, 2);
     this.scene.add(sun);
 
+    // Everything in the protocol's world frame hangs under `world`: identity on a screen; in XR its
+    // matrix is the table placement (the world's pose in the XR reference space, see placement.js).
+    this.world = new THREE.Group();
+    this.scene.add(this.world);
     this._table();
     this.items = new Map(); // id -> {kind, mesh, material, colour}
     this.sceneRoot = new THREE.Group();
-    this.scene.add(this.sceneRoot);
+    this.world.add(this.sceneRoot);
     this._arm();
+    this.hand = new HandView();
+    this.world.add(this.hand.group);
 
     this.intent = null;
     this.controllerMsg = null;
@@ -85,11 +92,11 @@ export class Twin {
     );
     top.position.set(0, -0.015, -0.2);
     top.userData.kind = 'table';
-    this.scene.add(top);
+    this.world.add(top);
     const grid = new THREE.GridHelper(2.0, 20, 0x8c7b69, 0x7a6a5a);
     grid.position.set(0, 0.0005, -0.2);
     grid.scale.set(1, 1, 0.75);
-    this.scene.add(grid);
+    this.world.add(grid);
   }
 
   /** Build the objects and slots of a `scene` message (replacing the previous ones). */
@@ -130,7 +137,7 @@ export class Twin {
     this.armBase = new THREE.Group(); // the robot base frame (z up), placed from the robot message
     this.armBase.matrixAutoUpdate = false;
     this.armBase.visible = false;
-    this.scene.add(this.armBase);
+    this.world.add(this.armBase);
     const unitCylinder = (r) => new THREE.CylinderGeometry(r, r, 1, 24);
     const radii = [0.075, 0.06, 0.05, 0.045, 0.045, 0.04];
     this.links = radii.map((r, i) => {
@@ -195,6 +202,17 @@ export class Twin {
     this.armBase.visible = true;
   }
 
+  /** The operator's hand from a protocol `frame` (replay, or the XR mode's own frames). */
+  setHand(frame) {
+    this.hand.update(frame);
+  }
+
+  /** Move an object (the one the operator carries) to a protocol-frame position. */
+  moveObject(id, unityPosition) {
+    const item = this.items.get(id);
+    if (item) item.mesh.position.set(...unityToXrPosition(unityPosition));
+  }
+
   setIntent(msg) {
     this.intent = msg;
     this._highlight();
@@ -245,6 +263,7 @@ export class Twin {
       if (h) counts.highlighted[h] += 1;
     });
     counts.armVisible = this.armBase.visible;
+    counts.handVisible = this.hand.group.visible;
     counts.gripperWidth = this.gripperWidth;
     counts.basePosition = this.basePose ? [this.basePose[0][3], this.basePose[1][3], this.basePose[2][3]] : null;
     return counts;

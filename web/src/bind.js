@@ -1,0 +1,95 @@
+// The page's state (window.ahead) and the handlers that feed it and the twin from a message source:
+// the live AheadClient (observer or XR controller) or a recording played back (replay.js). A source is
+// anything with on(type, fn) that emits protocol messages by type ('frame' only from a replay).
+import { VERSION } from './protocol.js';
+
+export function makeState(twin) {
+  return {
+    version: VERSION,
+    mode: 'observer', // observer | xr | replay
+    connected: false,
+    connection: 'idle',
+    sessionId: null,
+    welcome: null,
+    scene: { objects: 0, slots: 0 },
+    robot: { joints: null, firstJoints: null, updates: 0, basePosition: null, baseMin: null, baseMax: null, state: null, tcp: null, gripper: null, holdingId: null },
+    intents: { count: 0, phase: null, top1: null, prob: null, ready: false, last: null },
+    controller: [],
+    cue: null,
+    errors: [],
+    canvas: twin.renderer.domElement,
+    twin,
+    sceneGraph: () => twin.sceneGraph(),
+  };
+}
+
+/** Reset what a source fills in (a replay seeking backwards starts over). */
+export function resetState(state) {
+  const fresh = makeState(state.twin);
+  for (const k of ['scene', 'robot', 'intents', 'controller', 'cue', 'errors']) state[k] = fresh[k];
+}
+
+/**
+ * Feed `state` and `twin` from `source`. `ui.transition(m)` is called for each controller message
+ * (the timeline), `ui.changed()` when the HUD should refresh soon.
+ */
+export function bind(source, state, twin, ui = {}) {
+  const changed = () => ui.changed?.();
+  source.on('welcome', (m) => {
+    state.welcome = m;
+    state.sessionId = m.session_id;
+    changed();
+  });
+  source.on('scene', (m) => {
+    state.scene = { objects: m.objects.length, slots: m.slots.length };
+    state.sceneMsg = m;
+    twin.setScene(m);
+  });
+  source.on('intent', (m) => {
+    const i = state.intents;
+    i.count += 1;
+    i.phase = m.phase;
+    i.ready = m.ready;
+    i.top1 = m.top1;
+    i.prob = m.top1 == null ? null : m.probs[m.candidates.indexOf(m.top1)];
+    i.last = m;
+    twin.setIntent(m);
+  });
+  source.on('controller', (m) => {
+    state.controller.push({ t: m.t, phase: m.phase, state: m.state, previous: m.previous, target_id: m.target_id, candidates: m.candidates, reason: m.reason });
+    twin.setController(m);
+    ui.transition?.(m);
+    changed();
+  });
+  source.on('robot', (m) => {
+    const r = state.robot;
+    r.joints = m.joints;
+    r.updates += 1;
+    r.state = m.state ?? null;
+    r.tcp = m.tcp;
+    r.gripper = m.gripper;
+    r.holdingId = m.holding_id ?? null;
+    r.firstJoints ??= m.joints;
+    twin.setRobot(m);
+    // the base pose recovered from each message (kinematics.js): constant when the twin agrees with the arm
+    const b = twin.basePose;
+    r.basePosition = [b[0][3], b[1][3], b[2][3]];
+    r.baseMin = r.baseMin ? r.baseMin.map((v, k) => Math.min(v, r.basePosition[k])) : [...r.basePosition];
+    r.baseMax = r.baseMax ? r.baseMax.map((v, k) => Math.max(v, r.basePosition[k])) : [...r.basePosition];
+  });
+  source.on('frame', (m) => twin.setHand(m));
+  source.on('cue', (m) => {
+    state.cue = m;
+    changed();
+  });
+  source.on('error', (m) => {
+    state.errors.push(m);
+    changed();
+  });
+}
+
+/** One line of the controller timeline. */
+export function transitionText(m) {
+  const what = m.target_id ? ` ${m.target_id}` : m.candidates ? ` {${m.candidates.join(', ')}}` : '';
+  return `${m.t.toFixed(2)}  ${m.phase}: ${m.previous ?? 'idle'} \u2192 ${m.state}${what}  ${m.reason}`;
+}
