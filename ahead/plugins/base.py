@@ -92,6 +92,11 @@ class Interface(ABC):
     def reset(self) -> None:  # noqa: B027 - optional hook
         """Forget per-session state (called when a controller connects)."""
 
+    def dwell_rule(self) -> tuple[float, float] | None:
+        """(dwell seconds, radius m) for an interface that selects by dwelling, for the headset's
+        progress display (``welcome.dwell``); None otherwise."""
+        return None
+
 
 def headset_interaction(message: Event | Select) -> Interaction | None:
     """The headset's grasp callbacks: ``grasp`` and ``release`` events; a ``trial_redo`` abandons

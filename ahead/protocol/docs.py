@@ -21,6 +21,7 @@ from ahead.protocol.messages import (
     ClientMessage,
     ControllerMsg,
     Cue,
+    DwellSpec,
     Error,
     Event,
     Frame,
@@ -84,6 +85,7 @@ def _examples() -> list[BaseModel]:
             robot=None,
             max_message_bytes=65536,
             max_rate_hz=400.0,
+            interface="headset",
         ),
         SceneMsg(
             objects=[
@@ -297,6 +299,7 @@ target the robot goes to, `execute` on the selected object grasps it (as a `gras
 
 {_section(Welcome, ex)}
 {_section(WindowSpec, ex)}
+{_section(DwellSpec, ex)}
 {_section(SceneMsg, ex, "Scene")}
 {_section(SceneObject, ex)}
 {_section(SceneSlot, ex)}

@@ -18,9 +18,10 @@ from pydantic import AfterValidator, BaseModel, ConfigDict, Field
 
 # 1.1 added data collection: the cue message and the trial_* event kinds.
 # 1.2 added robot control: intent.selected, controller.candidates, robot.state and robot.holding_id.
-PROTOCOL_VERSION = "1.2"
+# 1.3 added welcome.interface and welcome.dwell (a headset app shows the UI buttons or dwell progress).
+PROTOCOL_VERSION = "1.3"
 PROTOCOL_MAJOR = 1
-PROTOCOL_MINOR = 2
+PROTOCOL_MINOR = 3
 
 # Bounds that no real headset produces: a value outside them is a bug on the client, not motion.
 MAX_ABS_POSITION_M = 10.0
@@ -162,6 +163,13 @@ class WindowSpec(_Message):
     seconds: float = Field(description="time the window spans")
 
 
+class DwellSpec(_Message):
+    """The dwell interface's rule, so that a headset app can draw the dwell's progress."""
+
+    dwell_s: float = Field(description="how long the palm stays near an object to select it, s")
+    radius: float = Field(description="palm to object centre that counts as near, m")
+
+
 class Welcome(_Message):
     """Reply to an accepted hello."""
 
@@ -177,6 +185,14 @@ class Welcome(_Message):
     max_rate_hz: float = Field(description="sustained message rate above which messages are dropped")
     mode: Literal["serve", "collect"] = Field(
         default="serve", description="collect: the server cues trials with `cue` messages (since 1.1)"
+    )
+    interface: str | None = Field(
+        default=None,
+        description="how the operator steers the robot: headset (predicted intent), ui (`select` buttons), "
+        "dwell (the palm dwells near an object), follow; null without a robot (since 1.3)",
+    )
+    dwell: DwellSpec | None = Field(
+        default=None, description="the dwell rule, with the dwell interface (since 1.3)"
     )
 
 

@@ -37,6 +37,7 @@ from ahead.protocol.convert import scene_to_msg
 from ahead.protocol.messages import (
     PROTOCOL_VERSION,
     Cue,
+    DwellSpec,
     Error,
     Hello,
     SceneMsg,
@@ -230,7 +231,13 @@ class Service:
             max_message_bytes=s.max_message_bytes,
             max_rate_hz=s.max_rate_hz,
             mode="collect" if self.collect is not None else "serve",
+            interface=self.interface.name if self.robot is not None else None,
+            dwell=self._dwell_spec(),
         )
+
+    def _dwell_spec(self) -> DwellSpec | None:
+        rule = self.interface.dwell_rule() if self.robot is not None else None
+        return None if rule is None else DwellSpec(dwell_s=rule[0], radius=rule[1])
 
     async def open_session(self, hello: Hello, connection: ServerConnection) -> Session:
         session_id = uuid.uuid4().hex[:12]

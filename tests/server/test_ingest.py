@@ -52,15 +52,33 @@ async def test_handshake_sends_welcome_then_scene(running_service: Any) -> None:
         scene = json.loads(await ws.recv())
         await ws.close()
     assert welcome["type"] == "welcome"
-    assert welcome["protocol"] == "1.2"  # a 1.0 client is served by a 1.2 server
+    assert welcome["protocol"] == "1.3"  # a 1.0 client is served by a 1.3 server
     assert welcome["mode"] == "serve"
     assert welcome["role"] == "controller"
     assert welcome["window"] == {"frames": 30, "seconds": 0.5}
     assert welcome["intent"] == "ahead"  # the default config serves the shipped model
     assert welcome["robot"] is None
+    assert welcome["interface"] is None and welcome["dwell"] is None  # no robot, nothing to steer
     assert scene["type"] == "scene"
     assert [o["id"] for o in scene["objects"]][:2] == ["red_box", "blue_box"]
     assert len(scene["slots"]) == 6
+
+
+@pytest.mark.parametrize(
+    ("interface", "dwell"), [("headset", None), ("ui", None), ("dwell", {"dwell_s": 0.8, "radius": 0.12})]
+)
+async def test_welcome_names_the_interface_and_the_dwell_rule(
+    running_service: Any, interface: str, dwell: dict[str, float] | None
+) -> None:
+    block: dict[str, Any] = {"type": interface}
+    if dwell:
+        block |= dwell
+    async with running_service(robot={"type": "sim", "clock": "headset"}, interface=block) as service:
+        ws = await open_raw(service.url)
+        welcome = await next_of(ws, "welcome")
+        await ws.close()
+    assert welcome["interface"] == interface
+    assert welcome["dwell"] == dwell
 
 
 async def test_every_frame_gets_an_intent_and_the_nearest_wins(
@@ -173,7 +191,7 @@ async def test_unknown_major_version_is_refused(running_service: Any) -> None:
         ws = await open_raw(service.url, protocol="2.0")
         error = await next_of(ws, "error")
         assert error["code"] == "unsupported_version" and error["fatal"] is True
-        assert "1.2" in error["message"]
+        assert "1.3" in error["message"]
         with pytest.raises(ConnectionClosed) as closed:
             await ws.recv()
     assert closed.value.rcvd is not None and closed.value.rcvd.code == 1008
@@ -184,7 +202,7 @@ async def test_newer_minor_version_is_accepted(running_service: Any) -> None:
         ws = await open_raw(service.url, protocol="1.7")
         welcome = await next_of(ws, "welcome")
         await ws.close()
-    assert welcome["protocol"] == "1.2"
+    assert welcome["protocol"] == "1.3"
 
 
 async def test_rate_limit_drops_the_excess_and_keeps_the_connection(running_service: Any) -> None:

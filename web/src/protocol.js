@@ -1,7 +1,7 @@
 // A small observer client of the AHEAD protocol (docs/protocol.md): same-origin WebSocket, hello,
 // dispatch by message type, reconnect with back-off after a dropped socket.
 export const VERSION = '0.1.0';
-export const PROTOCOL = '1.2';
+export const PROTOCOL = '1.3';
 const TYPES = ['welcome', 'scene', 'intent', 'controller', 'robot', 'cue', 'error'];
 // Fatal errors that a retry cannot fix: stop reconnecting and show them.
 const FINAL = new Set(['unsupported_version', 'auth_failed']);

@@ -44,6 +44,9 @@ class DwellInterface(Interface):
     def steering(self, phase: Phase) -> Steering:
         return Steering.SELECT
 
+    def dwell_rule(self) -> tuple[float, float]:
+        return self.dwell_s, self.radius
+
     def selection(self, session: SessionView) -> str | None:
         return self.object if session.phase is Phase.OBJECT else session.slot_entry
 
