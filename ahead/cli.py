@@ -31,7 +31,7 @@ def _registrars() -> tuple[Callable[[Any], None], ...]:
     from ahead.ur import commands as ur
 
     return (
-        service_commands.add_parsers,  # serve, replay, inspect, demo
+        service_commands.add_parsers,  # serve, replay, inspect, view, demo
         data.add_parsers,  # dataset generate | plot | info
         collect.add_parsers,  # operator, collect
         study.add_parsers,

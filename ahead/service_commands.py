@@ -1,5 +1,5 @@
-"""``ahead serve``, ``replay``, ``inspect``, ``demo`` and ``protocol-docs``: the service, its recordings
-and its protocol.
+"""``ahead serve``, ``replay``, ``inspect``, ``view``, ``demo`` and ``protocol-docs``: the service, its
+recordings and its protocol.
 
 They live here rather than in ahead/server, ahead/recording or ahead/protocol because importing any
 module of those packages runs their ``__init__``, which loads the service, the MCAP reader and writer,
@@ -22,7 +22,7 @@ if TYPE_CHECKING:
 
 
 def add_parsers(sub: Any) -> None:
-    """Register serve, replay, inspect and demo on the ``ahead`` sub-parser."""
+    """Register serve, replay, inspect, view and demo on the ``ahead`` sub-parser."""
     serve = sub.add_parser("serve", help="run the service: WebSocket ingest, intent prediction, robot")
     add_config_flags(serve)
     serve.add_argument("--robot", help="robot plugin: sim or ur10e (default from config: none)")
@@ -62,6 +62,17 @@ def add_parsers(sub: Any) -> None:
     inspect = sub.add_parser("inspect", help="summarise a recording")
     inspect.add_argument("file", type=Path)
     inspect.set_defaults(func=_inspect)
+
+    view = sub.add_parser(
+        "view", help="play a recording back in the browser: the twin, the hand, play/pause/seek"
+    )
+    view.add_argument("file", type=Path)
+    view.add_argument("--port", type=int, default=8770, help="port to serve on (default 8770; 0 = any free)")
+    view.add_argument(
+        "--bind", default="127.0.0.1", help="address to listen on (default 127.0.0.1: this machine only)"
+    )
+    view.add_argument("--no-open", action="store_true", help="print the page's URL, do not open a browser")
+    view.set_defaults(func=_view)
 
     demo = sub.add_parser(
         "demo",
@@ -162,6 +173,14 @@ def _inspect(args: argparse.Namespace) -> int:
 
     print(format_summary(summarize(args.file)))
     return 0
+
+
+def _view(args: argparse.Namespace) -> int:
+    import asyncio
+
+    from ahead.view import run_view
+
+    return asyncio.run(run_view(args.file, host=args.bind, port=args.port, open_browser=not args.no_open))
 
 
 def _demo(args: argparse.Namespace) -> int:

@@ -5,20 +5,24 @@ short by a killed process. The files open in Foxglove Studio and other MCAP tool
 """
 
 from ahead.recording.reader import (
+    RawMessage,
     RecordedMessage,
     RecordingSummary,
     format_summary,
     read_messages,
+    read_raw_messages,
     summarize,
 )
 from ahead.recording.writer import METADATA_NAME, Recorder
 
 __all__ = [
     "METADATA_NAME",
+    "RawMessage",
     "RecordedMessage",
     "Recorder",
     "RecordingSummary",
     "format_summary",
     "read_messages",
+    "read_raw_messages",
     "summarize",
 ]

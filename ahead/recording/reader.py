@@ -29,7 +29,15 @@ from mcap.well_known import MessageEncoding
 
 from ahead.errors import RecordingError
 
-__all__ = ["RecordedMessage", "RecordingSummary", "format_summary", "read_messages", "summarize"]
+__all__ = [
+    "RawMessage",
+    "RecordedMessage",
+    "RecordingSummary",
+    "format_summary",
+    "read_messages",
+    "read_raw_messages",
+    "summarize",
+]
 
 _MAGIC: Final = b"\x89MCAP0\r\n"
 
@@ -43,6 +51,16 @@ class RecordedMessage:
     log_time_ns: int
     publish_time_ns: int
     data: dict[str, Any]  # the decoded JSON object
+
+
+@dataclass(frozen=True)
+class RawMessage:
+    """One message read back undecoded: its JSON text as recorded (see :func:`read_raw_messages`)."""
+
+    topic: str
+    log_time_ns: int
+    publish_time_ns: int
+    data: bytes
 
 
 @dataclass(frozen=True)
@@ -76,6 +94,18 @@ def read_messages(path: str | Path, topics: Collection[str] | None = None) -> It
     _check_mcap_file(p)  # eager, so that a bad path fails at the call and not at the first next()
     wanted = None if topics is None else frozenset([topics] if isinstance(topics, str) else topics)
     return _iter_messages(p, wanted)
+
+
+def read_raw_messages(path: str | Path, topics: Collection[str] | None = None) -> Iterator[RawMessage]:
+    """:func:`read_messages` without the JSON decoding: each message's bytes as the recorder wrote them.
+
+    For passing messages on (``ahead view``'s timeline): decoding is most of the cost of reading a
+    long recording. The bytes are not checked: a recorder writes JSON objects, a foreign file may not.
+    """
+    p = Path(path)
+    _check_mcap_file(p)
+    wanted = None if topics is None else frozenset([topics] if isinstance(topics, str) else topics)
+    return _iter_raw_messages(p, wanted)
 
 
 def summarize(path: str | Path) -> RecordingSummary:
@@ -230,7 +260,10 @@ def _iter_records(path: Path, scan: _Scan) -> Iterator[Any]:
         scan.complete = True  # the footer and the closing magic were read
 
 
-def _iter_messages(path: Path, topics: frozenset[str] | None) -> Iterator[RecordedMessage]:
+def _iter_json_records(
+    path: Path, topics: frozenset[str] | None
+) -> Iterator[tuple[Channel, Schema | None, Message]]:
+    """The message records of JSON channels on ``topics`` (all when None), with their channel."""
     schemas: dict[int, Schema] = {}
     channels: dict[int, Channel] = {}
     for record in _iter_records(path, _Scan()):
@@ -248,29 +281,37 @@ def _iter_messages(path: Path, topics: frozenset[str] | None) -> Iterator[Record
                     f"topic {channel.topic!r} in {path} is encoded as {channel.message_encoding!r}; "
                     "AHEAD reads only JSON messages (pass topics= to skip it)"
                 )
-            try:
-                data = json.loads(record.data)
-            except ValueError as exc:
-                raise RecordingError(
-                    f"a message on topic {channel.topic!r} in {path} is not valid JSON ({exc})"
-                ) from exc
-            if not isinstance(data, dict):
-                raise RecordingError(
-                    f"a message on topic {channel.topic!r} in {path} is JSON {type(data).__name__}, "
-                    "not an object"
-                )
-            schema = schemas.get(channel.schema_id)
-            yield RecordedMessage(
-                topic=channel.topic,
-                schema_name=schema.name if schema is not None else "",
-                log_time_ns=record.log_time,
-                publish_time_ns=record.publish_time,
-                data=data,
-            )
+            yield channel, schemas.get(channel.schema_id), record
         elif isinstance(record, Channel):
             channels[record.id] = record
         elif isinstance(record, Schema):
             schemas[record.id] = record
+
+
+def _iter_messages(path: Path, topics: frozenset[str] | None) -> Iterator[RecordedMessage]:
+    for channel, schema, record in _iter_json_records(path, topics):
+        try:
+            data = json.loads(record.data)
+        except ValueError as exc:
+            raise RecordingError(
+                f"a message on topic {channel.topic!r} in {path} is not valid JSON ({exc})"
+            ) from exc
+        if not isinstance(data, dict):
+            raise RecordingError(
+                f"a message on topic {channel.topic!r} in {path} is JSON {type(data).__name__}, not an object"
+            )
+        yield RecordedMessage(
+            topic=channel.topic,
+            schema_name=schema.name if schema is not None else "",
+            log_time_ns=record.log_time,
+            publish_time_ns=record.publish_time,
+            data=data,
+        )
+
+
+def _iter_raw_messages(path: Path, topics: frozenset[str] | None) -> Iterator[RawMessage]:
+    for channel, _schema, record in _iter_json_records(path, topics):
+        yield RawMessage(channel.topic, record.log_time, record.publish_time, bytes(record.data))
 
 
 # -- summaries -------------------------------------------------------------------------------------

@@ -263,7 +263,9 @@ class Service:
         self.controller = self._sink_session = session
         self._sessions[session_id] = session
         self.counters["sessions"] += 1
-        session.record("/hello", hello)
+        # the token is a secret: a recording is shared, replayed and served by `ahead view`
+        redacted = hello.model_copy(update={"auth_token": "<redacted>"}) if hello.auth_token else hello
+        session.record("/hello", redacted)
         log.info(
             "session %s: controller %r connected (recording to %s)",
             session_id,

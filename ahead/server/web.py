@@ -43,10 +43,10 @@ CONTENT_TYPES = {
 
 
 def text_response(status: HTTPStatus, text: str, extra: Iterable[tuple[str, str]] = ()) -> Response:
-    return _response(status, text.encode(), "text/plain; charset=utf-8", extra)
+    return bytes_response(status, text.encode(), "text/plain; charset=utf-8", extra)
 
 
-def _response(
+def bytes_response(
     status: HTTPStatus,
     body: bytes,
     content_type: str,
@@ -54,6 +54,7 @@ def _response(
     *,
     head: bool = False,
 ) -> Response:
+    """A complete answer that closes its connection; *head*: the headers only (a HEAD request)."""
     headers = Headers(
         [
             ("Date", email.utils.formatdate(usegmt=True)),
@@ -94,7 +95,7 @@ class StaticSite:
         except OSError:
             return text_response(HTTPStatus.NOT_FOUND, "not found\n")
         content_type = CONTENT_TYPES.get(file.suffix.lower(), "application/octet-stream")
-        return _response(HTTPStatus.OK, body, content_type, head=head)
+        return bytes_response(HTTPStatus.OK, body, content_type, head=head)
 
     def resolve(self, target: str) -> Path | None:
         """The file a request target names, or None: missing, a directory without index.html, or any

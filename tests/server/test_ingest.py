@@ -5,6 +5,7 @@ from __future__ import annotations
 import asyncio
 import json
 import math
+from pathlib import Path
 from typing import Any
 
 import pytest
@@ -13,6 +14,7 @@ from websockets.exceptions import ConnectionClosed
 
 from ahead.client import ClientError, HeadsetClient
 from ahead.protocol.messages import Frame
+from ahead.recording import read_messages
 from tests.polling import until
 
 pytestmark = pytest.mark.asyncio
@@ -249,7 +251,7 @@ async def test_controller_slot_frees_when_it_disconnects(running_service: Any) -
             assert second.received.welcome is not None
 
 
-async def test_auth_token_is_required_when_configured(running_service: Any) -> None:
+async def test_auth_token_is_required_when_configured(running_service: Any, tmp_path: Path) -> None:
     async with running_service(server__auth_token="s3cret-token") as service:
         for token in (None, "wrong-token"):
             ws = await open_raw(service.url, **({"auth_token": token} if token else {}))
@@ -259,6 +261,11 @@ async def test_auth_token_is_required_when_configured(running_service: Any) -> N
                 await ws.recv()
         async with HeadsetClient(service.url, auth_token="s3cret-token") as ok:
             assert ok.received.welcome is not None
+    # the accepted session's recording keeps its hello, without the secret
+    (recording,) = (tmp_path / "recordings").glob("*.mcap")
+    assert b"s3cret-token" not in recording.read_bytes()
+    (hello,) = [m.data for m in read_messages(recording, topics=["/hello"])]
+    assert hello["auth_token"] == "<redacted>"
 
 
 async def test_silent_connection_is_closed_after_hello_timeout(running_service: Any) -> None:

@@ -80,6 +80,7 @@ export function bind(source, state, twin, ui = {}) {
   source.on('frame', (m) => twin.setHand(m));
   source.on('cue', (m) => {
     state.cue = m;
+    twin.setCue(m);
     changed();
   });
   source.on('error', (m) => {

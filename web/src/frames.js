@@ -64,3 +64,20 @@ export function quatToMatrix(q) {
     [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)],
   ];
 }
+
+/** Hamilton product a * b of quaternions [x, y, z, w]. */
+export function quatMultiply(a, b) {
+  const [ax, ay, az, aw] = a;
+  const [bx, by, bz, bw] = b;
+  return [
+    aw * bx + ax * bw + ay * bz - az * by,
+    aw * by - ax * bz + ay * bw + az * bx,
+    aw * bz + ax * by - ay * bx + az * bw,
+    aw * bw - ax * bx - ay * by - az * bz,
+  ];
+}
+
+/** The inverse of a unit quaternion. */
+export function quatConjugate(q) {
+  return [-q[0], -q[1], -q[2], q[3]];
+}

@@ -3,6 +3,8 @@
 import { AheadClient, defaultUrl, fragmentParams } from './protocol.js';
 import { Twin } from './twin.js';
 import { bind, makeState, transitionText } from './bind.js';
+import { Replay, rewind, transport } from './replay.js';
+import { XrMode, xrModes } from './xr.js';
 
 const $ = (id) => document.getElementById(id);
 const params = fragmentParams(location.hash);
@@ -39,9 +41,10 @@ const ui = {
   },
 };
 
-/** A live client in `role`, bound to the page. */
-function live(role) {
-  const client = new AheadClient({ url: params.ws || defaultUrl(location), token: params.token, role });
+/** A live client in `role`, bound to the page (the previous one closed). */
+function live(role, options = {}) {
+  state.client?.close();
+  const client = new AheadClient({ url: params.ws || defaultUrl(location), token: params.token, role, ...options });
   client.on('state', (s) => {
     state.connection = s;
     state.connected = s === 'session';
@@ -54,7 +57,62 @@ function live(role) {
   return client;
 }
 
+/** A recording played back (`ahead view`, #replay=URL): a Replay source in place of the live client. */
+function replay(url) {
+  state.mode = 'replay';
+  document.querySelector('#hud h1').textContent = 'AHEAD replay';
+  const player = new Replay(url, { rewind: () => rewind(state, twin, ui) });
+  player.on('state', (s) => {
+    state.connection = `replay ${s}`;
+    state.connected = s !== 'loading' && s !== 'failed';
+    hud();
+  });
+  bind(player, state, twin, ui);
+  transport(player);
+  state.replay = player;
+  player.load();
+}
+
+/** The XR mode: an "Enter XR" button where the browser offers an immersive session. */
+async function offerXr() {
+  const extra = new URLSearchParams(location.hash.replace(/^#/, ''));
+  if (extra.get('emulate')) {
+    // a development aid and the tests' emulated Quest 3 (Meta's iwer), loaded only when asked for
+    const emulation = await import(new URL('./emulate.js', import.meta.url).href);
+    state.xrDevice = emulation.install(extra.get('emulate'));
+  }
+  const modes = await xrModes();
+  state.xrModes = modes;
+  if (!modes.length) {
+    // a headset's browser on a LAN address over plain http has no navigator.xr at all
+    if (!window.isSecureContext) $('hint').textContent = 'WebXR needs https: start the service with --tls auto and open the https URL it prints.';
+    return;
+  }
+  const mode = { ar: 'immersive-ar', vr: 'immersive-vr' }[extra.get('xr')] ?? null;
+  const scale = Math.min(1, Math.max(0.05, Number(extra.get('scale')) || 1));
+  const xr = new XrMode({ twin, state, connect: live, hand: extra.get('hand') || 'right', mode, scale });
+  state.xr = xr.status;
+  const button = $('enter-xr');
+  button.hidden = false;
+  button.onclick = async () => {
+    button.disabled = true;
+    try {
+      await xr.start();
+      state.mode = 'xr';
+    } catch (err) {
+      state.errors.push({ code: 'xr_failed', message: String(err) });
+      hud();
+    } finally {
+      button.disabled = false;
+    }
+  };
+}
+
 // The HUD text at a few Hz, not per message (intents and robot states come at 60 Hz).
 setInterval(hud, 250);
 hud();
-live('observer');
+if (params.replay) replay(params.replay);
+else {
+  live('observer');
+  offerXr();
+}

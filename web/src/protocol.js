@@ -6,10 +6,13 @@ const TYPES = ['welcome', 'scene', 'intent', 'controller', 'robot', 'cue', 'erro
 // Fatal errors that a retry cannot fix: stop reconnecting and show them.
 const FINAL = new Set(['unsupported_version', 'auth_failed']);
 
-/** Settings from the URL fragment: #token=...&ws=ws://host:port/ (ws: only for development). */
+/**
+ * Settings from the URL fragment: #token=...&ws=ws://host:port/ (ws: only for development), or
+ * #replay=URL: play the recording timeline at URL (`ahead view`) instead of joining a live session.
+ */
 export function fragmentParams(hash) {
   const params = new URLSearchParams((hash || '').replace(/^#/, ''));
-  return { token: params.get('token'), ws: params.get('ws') };
+  return { token: params.get('token'), ws: params.get('ws'), replay: params.get('replay') };
 }
 
 export function defaultUrl(loc) {
@@ -17,10 +20,11 @@ export function defaultUrl(loc) {
 }
 
 export class AheadClient {
-  constructor({ url, token = null, role = 'observer', trackingHz = 60, minDelay = 500, maxDelay = 10000 } = {}) {
+  constructor({ url, token = null, role = 'observer', trackingHz = 60, handedness = 'right', minDelay = 500, maxDelay = 10000 } = {}) {
     this.url = url;
     this.token = token;
     this.role = role;
+    this.handedness = handedness;
     this.trackingHz = trackingHz;
     this.minDelay = minDelay;
     this.maxDelay = maxDelay;
@@ -58,6 +62,7 @@ export class AheadClient {
 
   hello() {
     const msg = { type: 'hello', protocol: PROTOCOL, client: `ahead-web ${VERSION}`, tracking_hz: this.trackingHz, role: this.role };
+    if (this.role === 'controller') msg.handedness = this.handedness;
     if (this.token) msg.auth_token = this.token;
     return msg;
   }
@@ -112,6 +117,13 @@ export class AheadClient {
     const wait = this.delay * (0.8 + 0.4 * Math.random());
     this.delay = Math.min(this.maxDelay, this.delay * 2);
     this._timer = setTimeout(() => this.connect(), wait);
+  }
+
+  /** Send a client message while in a session; false (nothing sent) otherwise. */
+  send(msg) {
+    if (this.state !== 'session' || !this.ws || this.ws.readyState !== WebSocket.OPEN) return false;
+    this.ws.send(JSON.stringify(msg));
+    return true;
   }
 
   close() {

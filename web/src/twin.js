@@ -35,7 +35,8 @@ function span(mesh, a, b) {
 export class Twin {
   constructor(container) {
     this.container = container;
-    this.renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
+    this.renderer = new THREE.WebGLRenderer({ antialias: true, alpha: true, preserveDrawingBuffer: true });
+    this.renderer.xr.enabled = true;
     this.renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
     this.renderer.setClearColor(0x1b1f27);
     container.appendChild(this.renderer.domElement);
@@ -70,8 +71,10 @@ export class Twin {
     this.controllerMsg = null;
     this.resize();
     window.addEventListener('resize', () => this.resize());
-    this.renderer.setAnimationLoop(() => {
-      this.controls.update();
+    this.onFrame = null; // (time ms, XRFrame | undefined) before each render: the XR mode's hook
+    this.renderer.setAnimationLoop((time, frame) => {
+      if (this.onFrame) this.onFrame(time, frame);
+      if (!this.renderer.xr.isPresenting) this.controls.update();
       this.renderer.render(this.scene, this.camera);
     });
   }
@@ -93,10 +96,12 @@ export class Twin {
     top.position.set(0, -0.015, -0.2);
     top.userData.kind = 'table';
     this.world.add(top);
+    this.tableTop = top;
     const grid = new THREE.GridHelper(2.0, 20, 0x8c7b69, 0x7a6a5a);
     grid.position.set(0, 0.0005, -0.2);
     grid.scale.set(1, 1, 0.75);
     this.world.add(grid);
+    this.grid = grid;
   }
 
   /** Build the objects and slots of a `scene` message (replacing the previous ones). */
@@ -127,7 +132,8 @@ export class Twin {
       this.sceneRoot.add(mesh);
       this.items.set(s.id, { kind: 'slot', mesh, material, colour });
     });
-    this._highlight();
+    if (this.cue) this.setCue(this.cue);
+    else this._highlight();
   }
 
   _arm() {
@@ -202,6 +208,39 @@ export class Twin {
     this.armBase.visible = true;
   }
 
+  /** The world's pose in the XR reference space (placement.js), or null for the identity. */
+  setPlacement(placement) {
+    this.world.position.set(...(placement ? placement.origin : [0, 0, 0]));
+    this.world.quaternion.set(...(placement ? placement.quaternion : [0, 0, 0, 1]));
+  }
+
+  /** Passthrough AR: the real table shows, so the virtual one is drawn as its grid only. */
+  setPassthrough(on) {
+    this.tableTop.visible = !on;
+    this.renderer.setClearAlpha(on ? 0 : 1);
+  }
+
+  /** `ahead collect`'s cue: a sphere above the target object (red idle, green recording, orange
+   * confirm) and the target slot in red (docs/protocol.md "Data collection"). */
+  setCue(msg) {
+    this.cue = msg && msg.state !== 'done' ? msg : null;
+    if (!this.cueMarker) {
+      this.cueMarker = new THREE.Mesh(new THREE.SphereGeometry(0.02, 16, 12), new THREE.MeshStandardMaterial({ color: 0xd64545 }));
+      this.cueMarker.userData = { kind: 'cue' };
+      this.world.add(this.cueMarker);
+    }
+    const target = this.cue && this.items.get(this.cue.object_id);
+    this.cueMarker.visible = Boolean(target);
+    if (target) {
+      const colour = { idle: 0xd64545, recording: 0x22c55e, confirm: 0xe08a3c }[this.cue.state] ?? 0xd64545;
+      this.cueMarker.material.color.setHex(colour);
+      this.cueMarker.material.emissive.setHex(colour).multiplyScalar(0.4);
+      const box = target.mesh;
+      this.cueMarker.position.set(box.position.x, box.position.y + 0.12, box.position.z);
+    }
+    this._highlight();
+  }
+
   /** The operator's hand from a protocol `frame` (replay, or the XR mode's own frames). */
   setHand(frame) {
     this.hand.update(frame);
@@ -246,6 +285,10 @@ export class Twin {
       } else if (probs.has(id)) {
         m.emissive.copy(INTENT).multiplyScalar(0.35 * probs.get(id));
         if (item.kind === 'slot') m.opacity = 0.16 + 0.2 * probs.get(id);
+      }
+      if (this.cue && id === this.cue.slot_id && id !== green) {
+        m.color.setHex(0xd64545);
+        m.opacity = 0.3;
       }
       item.mesh.userData.highlight = id === green ? 'commit' : amber.has(id) ? 'preview' : null;
     }

@@ -1,0 +1,214 @@
+// The headset's interaction rules, on protocol-frame joints (Unity world frame, metres). Pure: the XR
+// mode feeds it one step per XR frame and sends the events it returns.
+//
+// Operating hand (docs/client.md "Interaction rules"):
+// - grip: a pinch (thumb tip to index tip under PINCH_CLOSE, open again over PINCH_OPEN) or a grab
+//   (the four fingertips on average under GRAB_CLOSE from the palm, open over GRAB_OPEN);
+// - grasp: the grip closes with its grip point (the pinch's midpoint, or the palm for a grab) inside an
+//   object's box grown by REACH; the nearest such object is taken and carried rigidly with the grip point;
+// - slot_entry: the carried object's centre enters a slot's sphere (once per entry);
+// - release: the grip opens while carrying; the object stays where it was let go.
+// The other hand drives `ahead collect`: a pinch sends trial_start (cue idle) or trial_redo (cue
+// recording or confirm), a grab trial_advance (cue confirm).
+// With the ui interface the operating hand does not grasp: its index fingertip touching an object or a
+// slot selects it (`select`), touching the execute button executes the selection.
+import { rotateVector, quatConjugate } from './frames.js';
+
+export const PINCH_CLOSE = 0.02;
+export const PINCH_OPEN = 0.04;
+export const GRAB_CLOSE = 0.065;
+export const GRAB_OPEN = 0.085;
+export const REACH = 0.03; // grip point within this of an object's box counts as touching it
+export const POKE = 0.015; // index fingertip within this of an object/slot/button selects it
+
+const PALM = 0;
+const THUMB_TIP = 5;
+const INDEX_TIP = 10;
+const TIPS = [10, 15, 20, 25];
+
+const sub = (a, b) => [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
+const add = (a, b) => [a[0] + b[0], a[1] + b[1], a[2] + b[2]];
+const dist = (a, b) => Math.hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
+const mid = (a, b) => [(a[0] + b[0]) / 2, (a[1] + b[1]) / 2, (a[2] + b[2]) / 2];
+
+/** Distance from point p to an object's box (0 inside), in the box's own frame. */
+export function boxDistance(p, obj) {
+  const local = rotateVector(quatConjugate(obj.rotation), sub(p, obj.position));
+  const out = local.map((c, k) => Math.max(Math.abs(c) - obj.size[k] / 2, 0));
+  return Math.hypot(...out);
+}
+
+/** Pinch and grab of one hand, with hysteresis. */
+export class Grip {
+  constructor() {
+    this.pinch = false;
+    this.grab = false;
+  }
+
+  /** joints: 26 protocol joints or null (untracked: the grip keeps its state). Returns the edges. */
+  update(joints) {
+    const before = this.closed;
+    const was = { pinch: this.pinch, grab: this.grab };
+    if (joints) {
+      const p = dist(joints[THUMB_TIP], joints[INDEX_TIP]);
+      this.pinch = this.pinch ? p < PINCH_OPEN : p < PINCH_CLOSE;
+      const g = TIPS.reduce((s, i) => s + dist(joints[i], joints[PALM]), 0) / TIPS.length;
+      this.grab = this.grab ? g < GRAB_OPEN : g < GRAB_CLOSE;
+    }
+    return {
+      closed: !before && this.closed,
+      opened: before && !this.closed,
+      pinched: !was.pinch && this.pinch,
+      grabbed: !was.grab && this.grab,
+    };
+  }
+
+  get closed() {
+    return this.pinch || this.grab;
+  }
+
+  /** Where the hand holds: the pinch's midpoint, or the palm for a grab. */
+  point(joints) {
+    return this.pinch ? mid(joints[THUMB_TIP], joints[INDEX_TIP]) : joints[PALM].slice();
+  }
+}
+
+export class Interaction {
+  /** interfaceName: welcome.interface (null or 'headset'/'dwell'/'follow': grasp; 'ui': poke-select). */
+  constructor({ interfaceName = null, collect = false } = {}) {
+    this.interfaceName = interfaceName;
+    this.collect = collect;
+    this.grip = new Grip();
+    this.other = new Grip();
+    this.objects = new Map(); // id -> {id, position, rotation, size}
+    this.slots = [];
+    this.holding = null; // {id, offset}
+    this.inSlot = null;
+    this.touching = null; // ui: the id under the index fingertip (fires once per touch)
+    this.selected = { object: null, slot: null };
+    this.uiHeld = null; // ui: the object executed (grasped by the robot) until its slot is executed
+    this.executeButton = null; // ui: {position, radius} in the world (set by the XR view)
+  }
+
+  /** A `scene` message: objects and slots (a new scene drops whatever was carried). */
+  setScene(msg) {
+    this.objects = new Map(msg.objects.map((o) => [o.id, { ...o, position: o.position.slice() }]));
+    this.slots = msg.slots.map((s) => ({ ...s }));
+    this.holding = null;
+    this.inSlot = null;
+    this.selected = { object: null, slot: null };
+    this.uiHeld = null;
+  }
+
+  get phase() {
+    return this.holding ? 'slot' : 'object';
+  }
+
+  /**
+   * One frame: `hand` / `other` are the 26 protocol joints of the operating and the other hand (null
+   * when untracked), `cue` the last `cue` message (collect). Returns {events, selects, carried}: the
+   * `event` and `select` messages to send (without t) and the carried object's new position.
+   */
+  step(hand, other = null, cue = null) {
+    const events = [];
+    const selects = [];
+    if (this.interfaceName === 'ui') this._poke(hand, selects);
+    else this._grasp(hand, events);
+    if (this.collect && other) this._trial(other, cue, events);
+    else this.other.update(other);
+    const carried = this.holding ? { id: this.holding.id, position: this.objects.get(this.holding.id).position } : null;
+    return { events, selects, carried };
+  }
+
+  _grasp(hand, events) {
+    const edge = this.grip.update(hand);
+    if (!hand) return; // tracking lost: hold on to whatever is held, send nothing
+    const point = this.grip.closed || edge.opened ? this.grip.point(hand) : null;
+    if (edge.closed && !this.holding) {
+      let best = null;
+      for (const o of this.objects.values()) {
+        const d = boxDistance(point, o);
+        if (d <= REACH && (!best || d < best.d)) best = { o, d };
+      }
+      if (best) {
+        this.holding = { id: best.o.id, offset: sub(best.o.position, point) };
+        events.push({ kind: 'grasp', object_id: best.o.id });
+      }
+    }
+    if (!this.holding) return;
+    const obj = this.objects.get(this.holding.id);
+    if (this.grip.closed) obj.position = add(point, this.holding.offset);
+    const slot = this.slots.find((s) => dist(obj.position, s.centre) < s.radius);
+    if (slot && slot.id !== this.inSlot) events.push({ kind: 'slot_entry', slot_id: slot.id });
+    this.inSlot = slot ? slot.id : null;
+    if (edge.opened) {
+      events.push({ kind: 'release', object_id: this.holding.id });
+      this.holding = null;
+      this.inSlot = null;
+    }
+  }
+
+  _poke(hand, selects) {
+    this.grip.update(hand);
+    if (!hand) return;
+    const tip = hand[INDEX_TIP];
+    const b = this.executeButton;
+    let hit = null;
+    if (b && dist(tip, b.position) < b.radius + POKE) hit = { target: 'execute', id: 'execute' };
+    // objects are chosen before the grasp, slots after it, as the ui interface reads them
+    else if (!this.uiHeld) {
+      for (const o of this.objects.values()) if (!hit && boxDistance(tip, o) <= POKE) hit = { target: 'object', id: o.id };
+    } else {
+      for (const s of this.slots) if (!hit && dist(tip, s.centre) < s.radius) hit = { target: 'slot', id: s.id };
+    }
+    const key = hit ? `${hit.target}:${hit.id}` : null;
+    if (key === this.touching) return; // one selection per touch
+    this.touching = key;
+    if (!hit) return;
+    if (hit.target !== 'execute') {
+      this.selected[hit.target] = hit.id;
+      selects.push({ target: hit.target, id: hit.id, action: 'select' });
+      return;
+    }
+    const target = this.uiHeld ? 'slot' : 'object';
+    const id = this.selected[target];
+    if (!id) return;
+    selects.push({ target, id, action: 'execute' });
+    this.uiHeld = target === 'object' ? id : null;
+    this.selected = { object: null, slot: null };
+  }
+
+  _trial(other, cue, events) {
+    const edge = this.other.update(other);
+    const state = cue?.state;
+    if (edge.grabbed && state === 'confirm') events.push({ kind: 'trial_advance' });
+    else if (edge.pinched && state === 'idle') events.push({ kind: 'trial_start' });
+    else if (edge.pinched && (state === 'confirm' || state === 'recording')) events.push({ kind: 'trial_redo' });
+  }
+}
+
+/** Dwell progress (the dwell interface): the object the palm is near and how far its dwell has run. */
+export class DwellProgress {
+  constructor(rule) {
+    this.dwellS = rule.dwell_s;
+    this.radius = rule.radius;
+    this.near = null;
+    this.since = 0;
+  }
+
+  /** Mirrors plugins' dwell rule: the nearest object centre within radius of the palm; restarts on change. */
+  step(t, hand, objects) {
+    if (!hand) return { id: this.near, progress: this.near ? Math.min(1, (t - this.since) / this.dwellS) : 0 };
+    let best = null;
+    for (const o of objects.values()) {
+      const d = dist(hand[PALM], o.position);
+      if (d <= this.radius && (!best || d < best.d)) best = { id: o.id, d };
+    }
+    const near = best ? best.id : null;
+    if (near !== this.near) {
+      this.near = near;
+      this.since = t;
+    }
+    return { id: near, progress: near ? Math.min(1, (t - this.since) / this.dwellS) : 0 };
+  }
+}
