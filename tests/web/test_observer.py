@@ -106,6 +106,11 @@ async def test_the_observer_page_shows_the_live_twin(running_service: Any, scene
             moved = max(abs(a - b) for a, b in zip(robot["joints"], robot["firstJoints"], strict=True))
             assert moved > 0.05, f"the arm did not move: {robot['firstJoints']} -> {robot['joints']}"
             assert state["intents"]["count"] > 100, state["intents"]
+            # the intent timeline holds the last seconds of probabilities and the transitions' ticks
+            chart = await page.evaluate(
+                "() => ({points: window.ahead.chart.points.length, ticks: window.ahead.chart.ticks.length})"
+            )
+            assert chart["points"] > 50 and chart["ticks"] > 0, chart
             states = [c["state"] for c in state["controller"]]
             assert {"preview", "commit"} & set(states), states
             # the base pose the twin recovers from joints + tcp is the calibrated one, all session long:

@@ -31,7 +31,7 @@ export function resetState(state) {
 
 /**
  * Feed `state` and `twin` from `source`. `ui.transition(m)` is called for each controller message
- * (the timeline), `ui.changed()` when the HUD should refresh soon.
+ * and `ui.intent(m)` for each intent (the timelines), `ui.changed()` when the HUD should refresh soon.
  */
 export function bind(source, state, twin, ui = {}) {
   const changed = () => ui.changed?.();
@@ -54,6 +54,7 @@ export function bind(source, state, twin, ui = {}) {
     i.prob = m.top1 == null ? null : m.probs[m.candidates.indexOf(m.top1)];
     i.last = m;
     twin.setIntent(m);
+    ui.intent?.(m);
   });
   source.on('controller', (m) => {
     state.controller.push({ t: m.t, phase: m.phase, state: m.state, previous: m.previous, target_id: m.target_id, candidates: m.candidates, reason: m.reason });

@@ -5,6 +5,7 @@ import { Twin } from './twin.js';
 import { bind, makeState, transitionText } from './bind.js';
 import { Replay, rewind, transport } from './replay.js';
 import { XrMode, xrModes } from './xr.js';
+import { IntentChart } from './chart.js';
 
 const $ = (id) => document.getElementById(id);
 const params = fragmentParams(location.hash);
@@ -15,7 +16,9 @@ window.ahead = state;
 function hud() {
   $('conn').textContent = state.connection;
   $('conn').className = state.connected ? 'ok' : 'bad';
-  $('session').textContent = state.sessionId || (state.welcome ? '(none yet)' : '-');
+  // an observer's welcome has no session id of its own: it watches whichever controller is connected
+  const w = state.welcome;
+  $('session').textContent = state.sessionId || (w ? (w.role === 'observer' ? 'observing' : '(none yet)') : '-');
   const i = state.intents;
   $('intent').textContent = i.top1 ? `${i.top1} ${(100 * i.prob).toFixed(0)}% (${i.phase})` : i.count ? `not ready (${i.phase})` : '-';
   const c = state.controller[state.controller.length - 1];
@@ -26,9 +29,17 @@ function hud() {
   $('error').textContent = e ? `${e.code}: ${e.message}` : '';
 }
 
+const chart = new IntentChart($('chart'), (id) => {
+  const item = twin.items.get(id);
+  return item ? `#${item.colour.getHexString()}` : '#9aa3b2';
+});
+state.chart = chart;
+
 const ui = {
   changed: hud,
+  intent: (m) => chart.push(m),
   transition(m) {
+    chart.mark(m);
     const li = document.createElement('li');
     li.className = m.state;
     li.textContent = transitionText(m);
@@ -38,6 +49,7 @@ const ui = {
   },
   clear() {
     $('timeline').replaceChildren();
+    chart.reset();
   },
 };
 
