@@ -60,3 +60,7 @@ class ControllerError(AheadError):
 
 class RobotError(AheadError):
     """A robot driver refused a command or lost its robot."""
+
+
+class PerceptionError(AheadError, ValueError):
+    """A camera, calibration file, marker layout or board that perception cannot use (named in the message)."""
