@@ -27,6 +27,7 @@ def _registrars() -> tuple[Callable[[Any], None], ...]:
     from ahead.data import commands as data
     from ahead.eval import commands as evaluation
     from ahead.model import commands as model
+    from ahead.perception import commands as perception
     from ahead.study import commands as study
     from ahead.ur import commands as ur
 
@@ -36,12 +37,27 @@ def _registrars() -> tuple[Callable[[Any], None], ...]:
         collect.add_parsers,  # operator, collect
         study.add_parsers,
         ur.add_parsers,  # emulate, robot check
+        perception.add_parsers,  # markers
         model.add_train,
         evaluation.add_loso,  # eval
-        model.add_offline,  # calibrate, export
+        _calibrate,  # calibrate camera | base | model
+        model.add_offline,  # export
         evaluation.add_parsers,  # goal fit, heldout
         service_commands.add_protocol_docs,
     )
+
+
+def _calibrate(sub: Any) -> None:
+    """``ahead calibrate``: one group over two packages (perception: camera, base; model: temperature)."""
+    from ahead.model import commands as model
+    from ahead.perception import commands as perception
+
+    calibrate = sub.add_parser(
+        "calibrate", help="camera intrinsics and the robot base (ChArUco), or a model's temperature"
+    )
+    csub = calibrate.add_subparsers(dest="calibrate_command", required=True, metavar="WHAT")
+    perception.add_calibrate(csub)
+    model.add_calibrate(csub)
 
 
 def _parser() -> argparse.ArgumentParser:

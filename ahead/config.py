@@ -20,7 +20,7 @@ from ahead.control.policy import PhaseThresholds as PhaseThresholds  # re-export
 from ahead.control.policy import PolicyConfig, ThresholdsConfig
 from ahead.core.frames import Calibration
 from ahead.errors import ConfigError
-from ahead.plugins import INTENT, INTERFACE, ROBOT, PluginConfig
+from ahead.plugins import CAMERA, INTENT, INTERFACE, ROBOT, PluginConfig
 
 DEFAULT_CONFIG = Path(__file__).resolve().parent.parent / "configs" / "default.yaml"
 
@@ -106,6 +106,26 @@ class CalibrationConfig(_Strict):
         return Calibration(np.array(self.translation), np.array(self.rotation))
 
 
+class PerceptionConfig(_Strict):
+    """ArUco object tracking (docs/perception.md): a camera plugin, its calibration, the marker layout."""
+
+    camera: dict[str, Any] = Field(description="the camera plugin block, e.g. {type: opencv, source: '0'}")
+    intrinsics: Path = Field(description="the camera file: `ahead calibrate camera`, then `calibrate base`")
+    markers: Path = Field(description="the marker layout YAML (`ahead markers`)")
+    rate_hz: float = Field(default=15.0, gt=0, le=120, description="frames processed per second at most")
+    tau_s: float = Field(default=0.15, gt=0, description="the pose filter's time constant")
+    lost_after_s: float = Field(
+        default=0.5, gt=0, description="unseen this long: kept at its last pose, flagged"
+    )
+    rest_on_table: bool = Field(
+        default=True, description="upright objects slide along the camera ray onto the table"
+    )
+    scene_change_m: float = Field(
+        default=0.01, gt=0, description="a scene update once an object moved this far"
+    )
+    scene_change_deg: float = Field(default=5.0, gt=0, description="... or turned this much")
+
+
 class AheadConfig(_Strict):
     """The whole service configuration (configs/default.yaml documents every block)."""
 
@@ -123,6 +143,7 @@ class AheadConfig(_Strict):
     calibration: CalibrationConfig = Field(default_factory=CalibrationConfig)
     thresholds: ThresholdsConfig = Field(default_factory=ThresholdsConfig)
     controller: PolicyConfig = Field(default_factory=PolicyConfig)
+    perception: PerceptionConfig | None = None
 
     def intent_config(self) -> PluginConfig:
         return INTENT.config(self.intent, "intent")
@@ -132,6 +153,9 @@ class AheadConfig(_Strict):
 
     def robot_config(self) -> PluginConfig | None:
         return None if self.robot is None else ROBOT.config(self.robot, "robot")
+
+    def camera_config(self) -> PluginConfig | None:
+        return None if self.perception is None else CAMERA.config(self.perception.camera, "perception.camera")
 
 
 def load_config(path: Path | None = None, overrides: dict[str, Any] | None = None) -> AheadConfig:
@@ -165,6 +189,7 @@ def load_config(path: Path | None = None, overrides: dict[str, Any] | None = Non
     config.intent_config()
     config.interface_config()
     config.robot_config()
+    config.camera_config()
     return config
 
 

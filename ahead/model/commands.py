@@ -57,21 +57,24 @@ def add_train(sub: Any) -> None:
     train.set_defaults(func=run)
 
 
-def add_offline(sub: Any) -> None:
-    """Register calibrate and export (after ``eval``, in ``ahead --help``)."""
-    cal = sub.add_parser(
-        "calibrate", help="fit a per-phase checkpoint's temperature on its run's validation windows"
+def add_calibrate(csub: Any) -> None:
+    """Register ``ahead calibrate model`` (in the calibrate group that ahead/cli.py makes)."""
+    cal = csub.add_parser(
+        "model", help="fit a per-phase checkpoint's temperature on its run's validation windows"
     )
     cal.add_argument("checkpoint", type=Path)
     cal.add_argument("--dataset", type=Path, required=True, help="the dataset the checkpoint trained on")
     cal.add_argument("--out", type=Path, required=True, help="calibrated checkpoint to write (.pt)")
+    cal.set_defaults(func=run)
 
+
+def add_offline(sub: Any) -> None:
+    """Register export (after ``eval``, in ``ahead --help``)."""
     export = sub.add_parser("export", help="write a checkpoint as a single-file ONNX model")
     export.add_argument("checkpoint", type=Path)
     export.add_argument("--out", type=Path, required=True, help=".onnx file")
     export.add_argument("--target", choices=["object", "slot"], help="branch (needed for a unified model)")
-    for p in (cal, export):
-        p.set_defaults(func=run)
+    export.set_defaults(func=run)
 
 
 def common_flags(p: argparse.ArgumentParser) -> None:

@@ -1,6 +1,7 @@
 """The session pipeline: typed stages called in order over one ``SessionState``, outputs to a sink.
 
-    start_session / end_session / change_scene    explicit calls; they change the session state
+    start_session / end_session     explicit calls; they change the session state
+    change_scene / move_objects
     frame(FrameIn)      resample -> transform -> intent -> controller -> arm; sink: transitions,
                         then the prediction, then the arm's state when one is due
     event / select      the interface's grasp or release -> controller -> session state
@@ -103,6 +104,12 @@ class Pipeline:
         async with self._lock:
             await self._guarded(self._scene, scene)
 
+    async def move_objects(self, scene: Scene) -> None:
+        """Tracked objects moved (perception): the same ids at new poses, the session and the
+        controller's latch go on; the scene goes out to the clients."""
+        async with self._lock:
+            await self._guarded(self._moved, scene)
+
     # ------------------------------------------------------------------ client inputs
 
     async def frame(self, item: FrameIn) -> None:
@@ -139,6 +146,11 @@ class Pipeline:
         self._call(self.intent.name, self.intent.start, self.state)
         if self.control is not None:
             self.control.restart()
+        await self._sink(self.sink.send_scene, scene)
+
+    async def _moved(self, scene: Scene) -> None:
+        self._call("session", self.state.move_objects, scene)
+        self._call(self.intent.name, self.intent.model.set_scene, scene)
         await self._sink(self.sink.send_scene, scene)
 
     async def _frame(self, item: FrameIn) -> None:

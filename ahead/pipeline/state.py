@@ -49,6 +49,17 @@ class SessionState:
         self.version += 1
         self._reset()
 
+    def move_objects(self, scene: Scene) -> None:
+        """The same objects and slots at new poses (perception tracked them): the session goes on."""
+        if scene.object_ids != self.scene.object_ids or scene.slot_ids != self.scene.slot_ids:
+            raise ControllerError(
+                f"move_objects: ids {scene.object_ids}/{scene.slot_ids} differ from the scene's; "
+                "use set_scene"
+            )
+        self.scene = scene
+        self.robot_scene = RobotScene.build(scene, self.calibration)
+        self.version += 1
+
     def apply(self, interaction: Interaction) -> None:
         """A grasp moves to the slot phase, a release (or an abandoned trial) back to objects.
 

@@ -8,13 +8,22 @@ registered in ``pyproject.toml`` exactly as a third-party package would register
 """
 
 from ahead.core.intent import Interaction, Phase, Steering
-from ahead.plugins.base import IntentModel, Interface, PluginConfig, RobotPlugin, headset_interaction
-from ahead.plugins.registry import INTENT, INTERFACE, ROBOT, Registry
+from ahead.plugins.base import (
+    CameraPlugin,
+    IntentModel,
+    Interface,
+    PluginConfig,
+    RobotPlugin,
+    headset_interaction,
+)
+from ahead.plugins.registry import CAMERA, INTENT, INTERFACE, ROBOT, Registry
 
 __all__ = [
+    "CAMERA",
     "INTENT",
     "INTERFACE",
     "ROBOT",
+    "CameraPlugin",
     "IntentModel",
     "Interaction",
     "Interface",

@@ -14,7 +14,7 @@ declares ``type: Literal["<name>"]`` and forbids unknown keys, so a typo fails a
 from __future__ import annotations
 
 from abc import ABC, abstractmethod
-from typing import ClassVar
+from typing import Any, ClassVar
 
 import numpy as np
 import numpy.typing as npt
@@ -149,3 +149,27 @@ class RobotPlugin(ABC):
 
     def new_session(self) -> None:  # noqa: B027 - optional hook
         """A new headset connected: its clock starts afresh."""
+
+
+class CameraPlugin(ABC):
+    """A camera for perception: ``open`` it, then ``read`` frames (blocking, called from the perception
+    thread, never from the event loop) until it returns None (the stream ended); ``close`` is safe twice.
+
+    ``read`` returns (t, image): ``t`` the capture time on ``time.monotonic``'s clock (the service's),
+    ``image`` a BGR uint8 array. A camera that fails raises ``PerceptionError`` naming it.
+    """
+
+    name: ClassVar[str]
+    Config: ClassVar[type[PluginConfig]]
+
+    def __init__(self, config: PluginConfig) -> None:
+        self.config = config
+
+    @abstractmethod
+    def open(self) -> None: ...
+
+    @abstractmethod
+    def read(self) -> tuple[float, Any] | None: ...
+
+    @abstractmethod
+    def close(self) -> None: ...

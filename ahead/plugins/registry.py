@@ -12,9 +12,9 @@ from typing import Any, Generic, TypeVar
 from pydantic import ValidationError
 
 from ahead.errors import ConfigError, PluginError, PluginNotAvailable
-from ahead.plugins.base import IntentModel, Interface, PluginConfig, RobotPlugin
+from ahead.plugins.base import CameraPlugin, IntentModel, Interface, PluginConfig, RobotPlugin
 
-P = TypeVar("P", IntentModel, Interface, RobotPlugin)
+P = TypeVar("P", IntentModel, Interface, RobotPlugin, CameraPlugin)
 
 
 class Registry(Generic[P]):
@@ -148,3 +148,4 @@ INTENT: Registry[IntentModel] = Registry(
 )
 INTERFACE: Registry[Interface] = Registry("interface", "ahead.interface", Interface)
 ROBOT: Registry[RobotPlugin] = Registry("robot", "ahead.robot", RobotPlugin)
+CAMERA: Registry[CameraPlugin] = Registry("camera", "ahead.camera", CameraPlugin)

@@ -16,7 +16,7 @@ import uuid
 from collections import deque
 from datetime import UTC, datetime
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from pydantic import BaseModel
 from websockets.asyncio.server import Server, ServerConnection
@@ -32,7 +32,7 @@ from ahead.motion.arm import ArmState
 from ahead.pipeline import Collect, Pipeline, SessionState
 from ahead.pipeline.items import EventIn, FrameIn, SelectIn
 from ahead.pipeline.stages import ArmStage, ControlStage, IntentStage, ResampleStage, TransformStage
-from ahead.plugins import INTENT, INTERFACE, ROBOT, IntentModel, Interface, RobotPlugin
+from ahead.plugins import CAMERA, INTENT, INTERFACE, ROBOT, IntentModel, Interface, RobotPlugin
 from ahead.protocol.convert import scene_to_msg
 from ahead.protocol.messages import (
     PROTOCOL_VERSION,
@@ -48,6 +48,9 @@ from ahead.recording import Recorder
 from ahead.scene_io import load_scene
 from ahead.server.host import Session
 from ahead.server.wire import arm_to_msg, prediction_to_msg, transition_to_msg
+
+if TYPE_CHECKING:
+    from ahead.perception.runtime import Perception
 
 log = logging.getLogger(__name__)
 
@@ -93,6 +96,7 @@ class Service:
             collect=collect,
             sink=self,
         )
+        self.perception = self._perception() if config.perception is not None else None
         self.controller: Session | None = None
         self._sink_session: Session | None = None  # where outputs go: the controller's, until it has ended
         self.observers: set[ServerConnection] = set()
@@ -103,6 +107,37 @@ class Service:
         # Frame-to-output latencies (ns) of the most recent intents, for benchmarks and `inspect`.
         self.latencies_ns: deque[int] = deque(maxlen=100_000)
         self.counters = {"frames": 0, "intents": 0, "errors_sent": 0, "sessions": 0, "failed_sessions": 0}
+
+    def _perception(self) -> Perception:
+        """ArUco tracking of the objects: the camera plugin and its files, checked before anything runs."""
+        from ahead.perception.intrinsics import load_intrinsics
+        from ahead.perception.layout import load_layout
+        from ahead.perception.runtime import Perception, PerceptionThread
+        from ahead.perception.tracker import TrackerConfig
+
+        p = self.config.perception
+        camera_config = self.config.camera_config()
+        assert p is not None and camera_config is not None
+        camera = CAMERA.create(camera_config)
+        layout = load_layout(p.markers)
+        intrinsics = load_intrinsics(p.intrinsics)
+        tracker = TrackerConfig(
+            tau_s=p.tau_s,
+            lost_after_s=p.lost_after_s,
+            rest_on_table=p.rest_on_table,
+            scene_change_m=p.scene_change_m,
+            scene_change_deg=p.scene_change_deg,
+        )
+        return Perception(
+            lambda deliver: PerceptionThread(camera, layout, intrinsics, deliver, rate_hz=p.rate_hz),
+            layout,
+            intrinsics,
+            self.state.calibration,
+            tracker,
+            scene=lambda: self.state.scene,
+            move=self.pipeline.move_objects,
+            arm=lambda: self.robot.state() if self.robot is not None else None,
+        )
 
     @property
     def scene(self) -> Scene:
@@ -136,6 +171,8 @@ class Service:
         self.intent.set_scene(self.scene)
         if self.robot is not None:
             await self.robot.start(self.robot_scene)
+        if self.perception is not None:
+            await self.perception.start()
         self._server = await serve(self)
         self._flusher = asyncio.create_task(self._flush_recordings(), name="recording-flush")
 
@@ -149,6 +186,8 @@ class Service:
                     session.recorder.flush_if_due()
 
     async def stop(self) -> None:
+        if self.perception is not None:
+            await self.perception.stop()
         if self._flusher is not None:
             self._flusher.cancel()
             with contextlib.suppress(asyncio.CancelledError):

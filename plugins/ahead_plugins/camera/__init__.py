@@ -1,0 +1,1 @@
+"""Camera plugins for perception (entry-point group ``ahead.camera``)."""
