@@ -34,3 +34,13 @@ thresholds:              # from `ahead eval --write-config`; read by the control
   object: {d_top1: 0.175, d_top3: 0.275}
   slot: {d_top1: 0.175, d_top3: 0.325}
   source: "bench/results/heldout/metrics.json (ahead on val, ahead heldout)"
+perception: null         # ArUco object tracking (docs/perception.md), off by default; for a real table:
+#   camera: {type: opencv, source: "0"}   # a device index, a URL, a video file or an image folder
+#   intrinsics: calib/camera.json         # `ahead calibrate camera`, then `ahead calibrate base`
+#   markers: configs/markers.yaml         # `ahead markers --scene configs/scenes/tabletop.yaml`
+#   rate_hz: 15                           # frames processed per second at most
+#   tau_s: 0.15                           # pose filter time constant
+#   lost_after_s: 0.5                     # unseen this long: kept at its last pose, flagged
+#   rest_on_table: true                   # upright objects slide along the camera ray onto the table
+#   scene_change_m: 0.01                  # a `scene` update once an object moved this far...
+#   scene_change_deg: 5.0                 # ...or turned this much

@@ -24,7 +24,7 @@ from ahead.core.geometry import FloatArray
 from ahead.perception.aruco import Detections
 from ahead.perception.intrinsics import Intrinsics
 from ahead.perception.layout import MarkerLayout
-from ahead.perception.transforms import from_rvec_tvec, rotation_angle_deg, to_rvec_tvec
+from ahead.perception.transforms import from_rvec_tvec, invert, make_pose, rotation_angle_deg, to_rvec_tvec
 
 __all__ = ["FramePoses", "ObjectPose", "PoseConfig", "estimate_poses"]
 
@@ -61,11 +61,22 @@ def _project(points: FloatArray, t: FloatArray, intr: Intrinsics) -> FloatArray:
 
 
 def _ippe(obj: FloatArray, img: FloatArray, intr: Intrinsics) -> list[tuple[FloatArray, float]]:
+    """IPPE's two poses of one square marker: solved in the marker's own frame (IPPE_SQUARE's corner
+    layout), then put back in the object's frame."""
+    centre = obj.mean(axis=0)
+    x = obj[1] - obj[0]
+    y = obj[0] - obj[3]
+    side = float(np.linalg.norm(x))
+    x, y = x / side, y / np.linalg.norm(y)
+    T_obj_marker = make_pose(np.column_stack([x, y, np.cross(x, y)]), centre)
+    h = side / 2
+    square = np.array([[-h, h, 0.0], [h, h, 0.0], [h, -h, 0.0], [-h, -h, 0.0]])
     n, rvecs, tvecs, errs = cv2.solvePnPGeneric(
-        obj, img, intr.camera_matrix, intr.distortion, flags=cv2.SOLVEPNP_IPPE
+        square, img, intr.camera_matrix, intr.distortion, flags=cv2.SOLVEPNP_IPPE_SQUARE
     )
     errors = np.asarray(errs).reshape(-1) if errs is not None else np.zeros(n)
-    return [(from_rvec_tvec(rvecs[k], tvecs[k]), float(errors[k])) for k in range(n)]
+    to_marker = invert(T_obj_marker)
+    return [(from_rvec_tvec(rvecs[k], tvecs[k]) @ to_marker, float(errors[k])) for k in range(n)]
 
 
 def _in_front(t: FloatArray, points: FloatArray) -> bool:
