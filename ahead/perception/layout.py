@@ -9,9 +9,11 @@ forward (Unity +z). ``corners_rh`` gives each marker's four corners in the objec
 frame (``transforms``) in OpenCV's corner order (top-left, top-right, bottom-right, bottom-left), which
 is what joint PnP needs.
 
-The board lies flat on the table at a known place in the headset world: ``origin`` is its first
-chessboard corner (OpenCV's board origin) in Unity coordinates and ``yaw_deg`` turns it about up; unturned,
-its x axis runs along Unity +x and its y axis along Unity +z (away from the operator).
+The board lies printed side up on the table at a known place in the headset world, in OpenCV's board
+frame: ``origin`` is the outer top-left corner of the print (in Unity coordinates), x runs along the
+print's top edge, y down the page and z into the table. Unturned (``yaw_deg`` 0), the print reads upright
+for the operator: its top edge is the far one, x runs along Unity +x and y towards the operator
+(Unity -z). ``yaw_deg`` turns it about up (Unity +x towards +z).
 """
 
 from __future__ import annotations
@@ -85,7 +87,9 @@ class BoardSpec(_Model):
     square: float = Field(default=0.04, gt=0, description="square side, m")
     marker: float = Field(default=0.03, gt=0, description="marker side inside a white square, m")
     first_id: int = Field(default=0, ge=0, description="the board's markers are first_id, first_id + 1, ...")
-    origin: tuple[float, float, float] = Field(default=(0.0, 0.0, 0.0), description="Unity position, m")
+    origin: tuple[float, float, float] = Field(
+        default=(0.0, 0.0, 0.0), description="the print's outer top-left corner, Unity position, m"
+    )
     yaw_deg: float = Field(default=0.0, description="turn about up, degrees (Unity: +x towards +z)")
 
     @model_validator(mode="after")
@@ -105,12 +109,12 @@ class BoardSpec(_Model):
         return tuple(range(self.first_id, self.first_id + self.marker_count))
 
     def pose_world_rh(self) -> FloatArray:
-        """T_Wr_board: the board in the right-handed headset world (A Unity: x forward, y left, z up)."""
+        """T_Wr_board: OpenCV's board frame in the right-handed headset world W_r = A Unity."""
         yaw = np.radians(self.yaw_deg)
         c, s = np.cos(yaw), np.sin(yaw)
         rz = np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
-        # unturned: board x = Unity +x = -y_r, board y = Unity +z = +x_r, board z = up
-        axes = np.array([[0.0, 1.0, 0.0], [-1.0, 0.0, 0.0], [0.0, 0.0, 1.0]])  # columns: x, y, z
+        # unturned: board x = Unity +x = -y_r, board y = Unity -z = -x_r, board z = down (into the table)
+        axes = np.array([[0.0, -1.0, 0.0], [-1.0, 0.0, 0.0], [0.0, 0.0, -1.0]])  # columns: x, y, z
         return make_pose(rz @ axes, unity_body_to_rh(self.origin))
 
 
