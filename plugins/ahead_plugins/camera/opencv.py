@@ -20,7 +20,9 @@ from ahead.plugins import CameraPlugin, PluginConfig
 
 class OpenCvCameraConfig(PluginConfig):
     type: Literal["opencv"] = "opencv"
-    source: str = Field(description="a device index ('0'), a URL (rtsp://...), a video file or an image folder")
+    source: str = Field(
+        description="a device index ('0'), a URL (rtsp://...), a video file or an image folder"
+    )
     fps: float = Field(default=30.0, gt=0, le=240, description="the rate a file or folder plays at")
     realtime: bool = Field(default=True, description="a file or folder plays at fps, as a live camera")
     loop: bool = Field(default=False, description="a file or folder starts over at its end")
