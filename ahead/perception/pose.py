@@ -60,23 +60,51 @@ def _project(points: FloatArray, t: FloatArray, intr: Intrinsics) -> FloatArray:
     return np.asarray(img, dtype=np.float64).reshape(-1, 2)
 
 
-def _ippe(obj: FloatArray, img: FloatArray, intr: Intrinsics) -> list[tuple[FloatArray, float]]:
-    """IPPE's two poses of one square marker: solved in the marker's own frame (IPPE_SQUARE's corner
-    layout), then put back in the object's frame."""
-    centre = obj.mean(axis=0)
-    x = obj[1] - obj[0]
-    y = obj[0] - obj[3]
+@dataclass(frozen=True)
+class _Marker:
+    """One marker's geometry, prepared once per layout: its corners in the object frame, the square
+    IPPE_SQUARE wants in its own frame, and the map from that frame back to the object's."""
+
+    corners: FloatArray  # (4, 3) object frame
+    square: FloatArray  # (4, 3) marker frame, IPPE_SQUARE's order
+    to_object: FloatArray  # (4, 4) T_marker_obj: a marker-frame pose @ this = the object's pose
+
+
+def _marker(corners: FloatArray) -> _Marker:
+    x = corners[1] - corners[0]
+    y = corners[0] - corners[3]
     side = float(np.linalg.norm(x))
     x, y = x / side, y / np.linalg.norm(y)
-    T_obj_marker = make_pose(np.column_stack([x, y, np.cross(x, y)]), centre)
+    z = np.array([x[1] * y[2] - x[2] * y[1], x[2] * y[0] - x[0] * y[2], x[0] * y[1] - x[1] * y[0]])
     h = side / 2
     square = np.array([[-h, h, 0.0], [h, h, 0.0], [h, -h, 0.0], [-h, -h, 0.0]])
+    T_obj_marker = make_pose(np.column_stack([x, y, z]), corners.mean(axis=0))
+    return _Marker(corners, square, invert(T_obj_marker))
+
+
+# Prepared marker geometry per layout (a frozen layout does not change): id(layout) -> (layout, table).
+_PREPARED: dict[int, tuple[MarkerLayout, dict[str, dict[int, _Marker]]]] = {}
+
+
+def _prepared(layout: MarkerLayout) -> dict[str, dict[int, _Marker]]:
+    hit = _PREPARED.get(id(layout))
+    if hit is not None and hit[0] is layout:
+        return hit[1]
+    table = {name: {i: _marker(c) for i, c in layout.corners_rh(name).items()} for name in layout.objects}
+    if len(_PREPARED) > 16:
+        _PREPARED.clear()
+    _PREPARED[id(layout)] = (layout, table)
+    return table
+
+
+def _ippe(marker: _Marker, img: FloatArray, intr: Intrinsics) -> list[tuple[FloatArray, float]]:
+    """IPPE's two poses of one square marker: solved in the marker's own frame (IPPE_SQUARE's corner
+    layout; the generic IPPE is far off for a square off the z = 0 plane), put back in the object's."""
     n, rvecs, tvecs, errs = cv2.solvePnPGeneric(
-        square, img, intr.camera_matrix, intr.distortion, flags=cv2.SOLVEPNP_IPPE_SQUARE
+        marker.square, img, intr.camera_matrix, intr.distortion, flags=cv2.SOLVEPNP_IPPE_SQUARE
     )
     errors = np.asarray(errs).reshape(-1) if errs is not None else np.zeros(n)
-    to_marker = invert(T_obj_marker)
-    return [(from_rvec_tvec(rvecs[k], tvecs[k]) @ to_marker, float(errors[k])) for k in range(n)]
+    return [(from_rvec_tvec(rvecs[k], tvecs[k]) @ marker.to_object, float(errors[k])) for k in range(n)]
 
 
 def _in_front(t: FloatArray, points: FloatArray) -> bool:
@@ -108,9 +136,10 @@ def estimate_poses(
             unknown.append(marker_id)
     poses: dict[str, ObjectPose] = {}
     refused: dict[str, str] = {}
+    geometry = _prepared(layout)
     for object_id, markers in seen.items():
         prior = None if priors is None else priors.get(object_id)
-        result = _object_pose(object_id, markers, layout.corners_rh(object_id), intrinsics, prior, cfg)
+        result = _object_pose(object_id, markers, geometry[object_id], intrinsics, prior, cfg)
         if isinstance(result, str):
             refused[object_id] = result
         else:
@@ -121,25 +150,22 @@ def estimate_poses(
 def _object_pose(
     object_id: str,
     markers: list[tuple[int, FloatArray]],
-    layout_corners: dict[int, FloatArray],
+    geometry: dict[int, _Marker],
     intr: Intrinsics,
     prior: FloatArray | None,
     cfg: PoseConfig,
 ) -> ObjectPose | str:
-    obj = [layout_corners[i] for i, _ in markers]
+    models = [geometry[i] for i, _ in markers]
     img = [c for _, c in markers]
-    all_obj = np.concatenate(obj).astype(np.float64)
+    all_obj = np.concatenate([m.corners for m in models]).astype(np.float64)
     all_img = np.concatenate(img).astype(np.float64)
     side_px = [float(np.mean(np.linalg.norm(c - np.roll(c, 1, axis=0), axis=1))) for c in img]
     thresholds = np.array([max(cfg.min_px, cfg.rel * s) for s in side_px])
 
+    # The joint solve first: when every marker agrees with it (the usual case) the per-marker
+    # hypotheses are not needed.
     hypotheses: list[FloatArray] = []
     single: list[tuple[FloatArray, float]] = []
-    for o, i in zip(obj, img, strict=True):
-        sols = _ippe(o, i, intr)
-        hypotheses.extend(t for t, _ in sols)
-        if len(markers) == 1:
-            single = sols
     if len(markers) >= 2:
         ok, rvec, tvec = cv2.solvePnP(
             all_obj, all_img, intr.camera_matrix, intr.distortion, flags=cv2.SOLVEPNP_SQPNP
@@ -151,6 +177,16 @@ def _object_pose(
         proj = _project(all_obj, t, intr).reshape(-1, 4, 2)
         err: FloatArray = np.linalg.norm(proj - all_img.reshape(-1, 4, 2), axis=2).mean(axis=1)
         return err
+
+    agreed = False
+    if hypotheses and _in_front(hypotheses[0], all_obj):
+        agreed = bool(np.all(marker_errors(hypotheses[0]) < thresholds))
+    if not agreed:
+        for m, i in zip(models, img, strict=True):
+            sols = _ippe(m, i, intr)
+            hypotheses.extend(t for t, _ in sols)
+            if len(markers) == 1:
+                single = sols
 
     best: tuple[int, float, FloatArray] | None = None
     for t in hypotheses:

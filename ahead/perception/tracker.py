@@ -7,7 +7,8 @@ Per object, in the robot base frame:
   the camera ray until its bottom touches the table, and its tilt removed. A single camera's weak
   direction is depth along the ray; the table fixes it. An object lifted or tipped is left as measured.
 - **filter**: exponential smoothing with time constant ``tau_s`` (position lerp, rotation slerp), so a
-  still object's estimate averages its frames' noise;
+  still object's estimate averages its frames' noise; a step beyond ``follow_m`` is motion and is taken
+  whole (a box pushed along the table is followed without lag);
 - **jumps**: an estimate more than ``jump_m`` / ``jump_deg`` from the filtered pose is taken only once
   ``confirm`` consecutive frames agree with each other (a box moved by a hand; one misread frame is not);
 - **lost**: an object unseen for ``lost_after_s`` is kept at its last pose and flagged ``visible=False``;
@@ -35,6 +36,7 @@ __all__ = ["TrackedObject", "Tracker", "TrackerConfig"]
 @dataclass(frozen=True)
 class TrackerConfig:
     tau_s: float = 0.15
+    follow_m: float = 0.01  # a step larger than this (but no jump) is motion: taken whole, not smoothed
     jump_m: float = 0.03
     jump_deg: float = 15.0
     confirm: int = 2
@@ -113,6 +115,8 @@ class Tracker:
                 continue
             tracked._candidate.clear()
             u = 1.0 - float(np.exp(-dt / cfg.tau_s)) if dt > 0 else 0.5
+            if np.linalg.norm(measured[:3, 3] - tracked.T_base_obj[:3, 3]) > cfg.follow_m:
+                u = 1.0  # beyond the noise: the object is moving, follow it without lag
             tracked.T_base_obj = _blend(tracked.T_base_obj, measured, u)
             tracked.last_seen, tracked.visible = t, True
         for tracked in self.objects.values():
