@@ -63,4 +63,4 @@ class RobotError(AheadError):
 
 
 class PerceptionError(AheadError, ValueError):
-    """A camera, calibration file, marker layout or board that perception cannot use (named in the message)."""
+    """A camera, calibration file, marker layout or board that perception cannot use (named in the text)."""
