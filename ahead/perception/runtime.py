@@ -195,6 +195,10 @@ class Perception:
             self.updates += 1
             self.latencies_ms.append(1e3 * (time.monotonic() - result.t))
 
+    def visible(self) -> dict[str, bool]:
+        """Per tracked object: does the camera see it now (a held object counts as seen)?"""
+        return {k: v.visible or v.held for k, v in self.tracker.objects.items()}
+
     def _follow_arm(self) -> None:
         state = self.arm()
         if state is None:

@@ -86,6 +86,7 @@ class Tracker:
         self.table_point = calibration.point_to_robot(np.zeros(3))
         self.table_up = calibration.direction_to_robot(np.array([0.0, 1.0, 0.0]))
         self._sent: dict[str, FloatArray] = {}
+        self._sent_visible: dict[str, bool] = {}
 
     # ------------------------------------------------------------------ inputs
 
@@ -166,11 +167,11 @@ class Tracker:
         return Scene(objects=tuple(objects), slots=base.slots)
 
     def changed(self) -> bool:
-        """Has any object moved beyond the thresholds since ``mark_sent``?"""
+        """Has any object moved beyond the thresholds, or been lost or found, since ``mark_sent``?"""
         cfg = self.config
         for k, v in self.objects.items():
             last = self._sent.get(k)
-            if last is None:
+            if last is None or self._sent_visible.get(k) != (v.visible or v.held):
                 return True
             if np.linalg.norm(v.T_base_obj[:3, 3] - last[:3, 3]) > cfg.scene_change_m:
                 return True
@@ -180,6 +181,7 @@ class Tracker:
 
     def mark_sent(self) -> None:
         self._sent = {k: v.T_base_obj.copy() for k, v in self.objects.items()}
+        self._sent_visible = {k: v.visible or v.held for k, v in self.objects.items()}
 
     def status(self) -> dict[str, dict[str, object]]:
         return {

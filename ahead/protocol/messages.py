@@ -18,7 +18,8 @@ from pydantic import AfterValidator, BaseModel, ConfigDict, Field
 
 # 1.1 added data collection: the cue message and the trial_* event kinds.
 # 1.2 added robot control: intent.selected, controller.candidates, robot.state and robot.holding_id.
-# 1.3 added welcome.interface and welcome.dwell (a headset app shows the UI buttons or dwell progress).
+# 1.3 added welcome.interface and welcome.dwell (a headset app shows the UI buttons or dwell progress)
+# and scene.objects[].tracked (perception).
 PROTOCOL_VERSION = "1.3"
 PROTOCOL_MAJOR = 1
 PROTOCOL_MINOR = 3
@@ -201,6 +202,11 @@ class SceneObject(_Message):
     position: Vec3 = Field(description="box centre")
     rotation: Quaternion
     size: tuple[float, float, float] = Field(description="box extents along its own x, y, z, metres")
+    tracked: bool | None = Field(
+        default=None,
+        description="with perception: false while the camera has lost the object (it stays at its last "
+        "pose) or has never seen it; null without perception (since 1.3)",
+    )
 
 
 class SceneSlot(_Message):

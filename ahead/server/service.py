@@ -359,7 +359,15 @@ class Service:
 
     async def send_scene(self, scene: Scene) -> None:
         # What the ingest checks ids against is the session state's scene; every client is told.
-        self.scene_msg = scene_to_msg(scene)
+        msg = scene_to_msg(scene)
+        if self.perception is not None:
+            seen = self.perception.visible()
+            msg = msg.model_copy(
+                update={
+                    "objects": [o.model_copy(update={"tracked": seen.get(o.id, False)}) for o in msg.objects]
+                }
+            )
+        self.scene_msg = msg
         await self._publish(self.scene_msg)
 
     async def send_cue(self, cue: Cue) -> None:

@@ -98,6 +98,11 @@ def test_lost_objects_stay_and_are_flagged() -> None:
     tr.update(1.0, _frame({"red_box": _true_pose("red_box")}))
     assert tr.objects["red_box"].visible and not tr.objects["blue_box"].visible
     assert np.allclose(tr.objects["blue_box"].T_base_obj, _true_pose("blue_box"))
+    # losing it is a change the headset hears of (scene.objects[].tracked), finding it again too
+    assert tr.changed()
+    tr.mark_sent()
+    tr.update(1.1, _frame({"red_box": _true_pose("red_box"), "blue_box": _true_pose("blue_box")}))
+    assert tr.changed()
 
 
 def test_a_held_object_follows_the_gripper_until_released() -> None:

@@ -139,6 +139,8 @@ async def test_a_moved_box_moves_the_services_scene(rig: Any, tmp_path: Path, ru
 
             await until(moved_in_pipeline, "green_box moved in the pipeline's scene", timeout=15)
             await until(moved_on_headset, "a scene message with green_box moved", timeout=5)
+            assert headset.received.scene is not None
+            assert all(o["tracked"] for o in headset.received.scene["objects"])  # every box in view
         assert service.perception is not None
         assert service.perception.updates >= 2  # the first poses, then the move
         assert max(service.perception.latencies_ms) < 1000

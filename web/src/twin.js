@@ -114,11 +114,13 @@ export class Twin {
     this.items.clear();
     msg.objects.forEach((o, i) => {
       const colour = colourFor(o.id, i);
-      const material = new THREE.MeshStandardMaterial({ color: colour, roughness: 0.6 });
+      // an object the camera has lost (perception: tracked false) is drawn faded at its last pose
+      const lost = o.tracked === false;
+      const material = new THREE.MeshStandardMaterial({ color: colour, roughness: 0.6, transparent: lost, opacity: lost ? 0.4 : 1 });
       const mesh = new THREE.Mesh(new THREE.BoxGeometry(...o.size), material);
       mesh.position.set(...unityToXrPosition(o.position));
       mesh.quaternion.set(...unityToXrQuaternion(o.rotation)).normalize();
-      mesh.userData = { kind: 'object', id: o.id };
+      mesh.userData = { kind: 'object', id: o.id, tracked: o.tracked ?? null };
       this.sceneRoot.add(mesh);
       this.items.set(o.id, { kind: 'object', mesh, material, colour });
     });
