@@ -32,11 +32,63 @@ def add_loso(sub: Any) -> None:
         metavar="YAML",
         help="write the controller thresholds (d_top1, d_top3) into this service config",
     )
+    ev.add_argument(
+        "--checkpoints",
+        action="append",
+        default=[],
+        metavar="NAME=OBJECT.pt,SLOT.pt",
+        help="score these fixed models (and Nearest, goal) on --dataset instead of LOSO training, e.g. "
+        "before=weights/ahead-object.pt,weights/ahead-slot.pt after=runs/ft-object.pt,runs/ft-slot.pt: "
+        "the before/after table of a fine-tuning",
+    )
+    ev.add_argument(
+        "--also",
+        action="append",
+        default=[],
+        metavar="NAME=DIR",
+        help="with --checkpoints: more sets to score",
+    )
     common_flags(ev)
     ev.set_defaults(func=_loso)
 
 
+def _fixed(args: argparse.Namespace) -> int:
+    """``ahead eval --checkpoints``: Table II of fixed models on the dataset (and --also sets)."""
+    from ahead.eval.heldout import evaluate_sets, goal_predictor, learned_predictor, nearest_predictor
+
+    if args.dataset is None:
+        raise ConfigError("--checkpoints scores models on a dataset: give --dataset DIR")
+    methods: dict[str, Any] = {"nearest": nearest_predictor}
+    if Path("weights/goal.json").is_file():
+        methods["goal"] = goal_predictor(Path("weights/goal.json"))
+    first = None
+    for item in args.checkpoints:
+        name, value = _pair(item, "--checkpoints")
+        files = value.split(",")
+        if len(files) != 2:
+            raise ConfigError(
+                f"--checkpoints {item!r}: give the object and the slot checkpoint, comma-separated"
+            )
+        for f in files:
+            if not Path(f).is_file():
+                raise ConfigError(f"--checkpoints {item!r}: {f} does not exist")
+        methods[name] = learned_predictor({"object": Path(files[0]), "slot": Path(files[1])}, 0.05)
+        first = first or name
+    sets = {args.dataset.name: _windows(args.dataset, not args.no_progress)}
+    for item in args.also:
+        name, value = _pair(item, "--also")
+        sets[name] = _windows(Path(value), not args.no_progress)
+    out = args.out if args.out != Path("runs/eval") else Path("runs/eval-fixed")
+    evaluate_sets(sets, methods, out, primary=first, progress=not args.no_progress)
+    report = (out / "report.md").read_text()
+    print(report.split("\n## ")[0])
+    print(f"report: {out / 'report.md'}")
+    return 0
+
+
 def _loso(args: argparse.Namespace) -> int:
+    if args.checkpoints:
+        return _fixed(args)
     from ahead.eval.loso import METHODS, run_loso
     from ahead.model.commands import load_train_config, training_windows
 

@@ -19,6 +19,7 @@ from ahead.errors import ConfigError
 
 ROOT = Path(__file__).resolve().parent.parent.parent
 TRAIN_CONFIG = ROOT / "configs" / "train.yaml"
+FINETUNE_CONFIG = ROOT / "configs" / "finetune.yaml"
 MODELS: dict[str, dict[str, Any]] = {
     "decoupled-object": {"kind": "decoupled", "target": "object"},
     "decoupled-slot": {"kind": "decoupled", "target": "slot"},
@@ -39,7 +40,18 @@ def add_train(sub: Any) -> None:
         "max_minutes=... to train on). Data-parallel: torchrun --nproc-per-node N -m ahead train ... "
         "(gloo on CPUs, NCCL on one GPU per process).",
     )
-    train.add_argument("--model", choices=sorted(MODELS), default="decoupled-object")
+    train.add_argument(
+        "--model",
+        choices=sorted(MODELS),
+        help="what to train (default decoupled-object; with --init: its model)",
+    )
+    train.add_argument(
+        "--init",
+        type=Path,
+        metavar="CHECKPOINT",
+        help="fine-tune this checkpoint (e.g. weights/ahead-object.pt) on --dataset; the training settings "
+        "default to configs/finetune.yaml's small-data recipe",
+    )
     train.add_argument(
         "--out", type=Path, required=True, help="checkpoint to write (.pt); its resume file goes beside it"
     )
@@ -131,7 +143,29 @@ def _train(args: argparse.Namespace) -> int:
     from ahead.model.resume import resume_path
     from ahead.model.train import train
 
-    config, dataset = load_train_config(args, MODELS[args.model])
+    model = MODELS[args.model or "decoupled-object"]
+    if args.init is not None:
+        from ahead.model.checkpoint import load_checkpoint
+
+        if args.resume is not None:
+            raise ConfigError("--init starts a run and --resume continues one: give one of them")
+        net, _ = load_checkpoint(args.init)
+        model = net.args.model_dump()
+        if args.config is None:
+            args.config = FINETUNE_CONFIG
+        if args.model is not None and any(model.get(k) != v for k, v in MODELS[args.model].items()):
+            raise ConfigError(
+                f"--model {args.model}: {args.init} is a {net.args.kind} {net.args.target} model"
+            )
+        configured = (yaml.safe_load(Path(args.config).read_text()) or {}).get("model") or {}
+        clash = {k: (model.get(k), v) for k, v in configured.items() if model.get(k) != v}
+        if clash:
+            raise ConfigError(
+                f"{args.config}: model {clash} (checkpoint, config) differs from {args.init}'s: fine-tuning "
+                "keeps the checkpoint's model; leave `model` out of the fine-tuning config"
+            )
+        args.set = [*args.set, f"init={args.init}"]
+    config, dataset = load_train_config(args, model)
     if args.resume is not None and not args.resume.exists():
         raise CheckpointError(
             f"--resume {args.resume} does not exist; `ahead train --out M.pt` keeps M.resume.pt beside M.pt"

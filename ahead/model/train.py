@@ -35,11 +35,12 @@ import numpy as np
 import numpy.typing as npt
 import torch
 from pydantic import BaseModel, ConfigDict, Field
-from torch import Tensor
+from torch import Tensor, nn
 from torch.nn.parallel import DistributedDataParallel
 from tqdm import tqdm
 
 from ahead.data.windows import WindowPhase, WindowSet
+from ahead.errors import ConfigError
 from ahead.model.batches import AugmentConfig, Tensors, batch_loss
 from ahead.model.checkpoint import save_checkpoint
 from ahead.model.distributed import Device, Dist, single
@@ -95,6 +96,16 @@ class TrainConfig(_Strict):
     seed: int = 0
     augment: AugmentConfig = Field(default_factory=AugmentConfig)
     exclude: tuple[str, ...] = Field(default=(), description="participants left out (LOSO hold-out)")
+    init: Path | None = Field(
+        default=None,
+        description="fine-tune: start from this checkpoint's weights (its model args must be `model`)",
+    )
+    encoder_lr: float = Field(
+        default=1.0,
+        ge=0,
+        description="the encoder's learning rate as a fraction of lr (0 freezes it): fine-tuning on a "
+        "little data moves the decision layers and keeps the features",
+    )
 
 
 @dataclass
@@ -247,6 +258,49 @@ def train(
     return result
 
 
+# The feature encoders of each model kind (parameter-name prefixes); the rest decides between candidates.
+ENCODERS: dict[str, tuple[str, ...]] = {
+    "relational": ("core.token.", "core.window."),
+    "decoupled": ("hand.", "branch.entities."),
+    "unified": ("hand.", "objects.", "slots."),
+}
+
+
+def _load_init(net: nn.Module, config: TrainConfig) -> None:
+    """Fine-tuning: the weights of ``config.init``, whose model must be the one configured."""
+    from ahead.model.checkpoint import load_checkpoint
+
+    assert config.init is not None
+    start, _ = load_checkpoint(config.init)
+    theirs = start.args.model_dump()
+    ours = config.model.model_dump()
+    diff = {k: (theirs.get(k), v) for k, v in ours.items() if theirs.get(k) != v}
+    if diff:
+        raise ConfigError(
+            f"init {config.init}: its model differs from the configured one in {diff} (theirs, ours): "
+            "leave `model` out of the fine-tuning config, `ahead train --init` takes the checkpoint's"
+        )
+    net.load_state_dict(start.state_dict())
+
+
+def _param_groups(net: nn.Module, config: TrainConfig) -> list[dict[str, Any]]:
+    """One group at the full rate; the encoders at ``encoder_lr`` of it (frozen at 0)."""
+    if config.encoder_lr == 1.0:
+        return [{"params": list(net.parameters()), "scale": 1.0}]
+    prefixes = ENCODERS[config.model.kind]
+    encoder: list[nn.Parameter] = []
+    rest: list[nn.Parameter] = []
+    for name, p in net.named_parameters():
+        (encoder if name.startswith(prefixes) else rest).append(p)
+    if not encoder:
+        raise ConfigError(f"encoder_lr: no encoder parameters found in a {config.model.kind} model")
+    if config.encoder_lr == 0:
+        for p in encoder:
+            p.requires_grad_(False)
+        return [{"params": rest, "scale": 1.0}]
+    return [{"params": rest, "scale": 1.0}, {"params": encoder, "scale": config.encoder_lr}]
+
+
 def _quiet(line: str) -> None:
     """The log of ranks other than 0."""
 
@@ -270,8 +324,13 @@ class _Run:
         self.plan = _plan(config, windows)
         self.tensors = Tensors(windows)
         self.data = fingerprint(windows)
-        self.net = build(config.model).to(dist.device)
-        self.opt = torch.optim.AdamW(self.net.parameters(), lr=config.lr, weight_decay=config.weight_decay)
+        self.net = build(config.model)
+        if config.init is not None:
+            _load_init(self.net, config)
+        self.net = self.net.to(dist.device)
+        self.opt = torch.optim.AdamW(
+            _param_groups(self.net, config), lr=config.lr, weight_decay=config.weight_decay
+        )
         self.state = RunState()
         self.clock = _Clock(0.0)
         self.budget = None if config.max_minutes is None else config.max_minutes * 60.0
@@ -372,7 +431,7 @@ class _Run:
             p = max(state.step / max(self.plan.total_steps, 1), elapsed / budget if budget else 0.0)
             state.lr = _lr(config, min(p, 1.0))
             for g in self.opt.param_groups:
-                g["lr"] = state.lr
+                g["lr"] = state.lr * g.get("scale", 1.0)
             batch_idx = state.order[s : s + config.batch_size]
             self.opt.zero_grad(set_to_none=True)
             (loss,) = self.dist.sum(self.gradients(batch_idx))
