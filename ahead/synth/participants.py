@@ -296,6 +296,37 @@ BROAD_POPULATION: dict[str, tuple[float, float]] = {
 }
 
 
+# Stand-ins for a lab's own operators in the fine-tuning experiment (docs/model.md "Fine-tuning"):
+# people outside the training population's ranges (BROAD_POPULATION), with a habit a person-specific
+# model can learn. lab1 looks where it is going long before and with its whole head (head lead 1.4 s,
+# gain 1.0: real people's head points at the item, FACTS.md), moves slowly, and often starts toward a
+# neighbour first (hesitation 0.6): for lab1 the head is right where the hand's first heading is not.
+STAND_INS: dict[str, Participant] = {
+    "lab1": Participant(
+        id="lab1",
+        speed=2.1,
+        curvature=0.3,
+        transport_curvature=0.4,
+        head_lead_s=1.4,
+        head_gain=1.0,
+        hesitation_rate=0.6,
+        correction_rate=0.5,
+        reaction_s=0.7,
+        hand_scale=0.86,
+        tremor_m=0.001,
+        tracking_noise_m=0.004,
+        dropout_rate=0.1,
+        lift_m=0.12,
+        transport_speed=1.2,
+        overshoot_rate=0.3,
+        gaze_to_slot_s=-0.6,
+        scan_rate=0.05,
+        eye_height_m=0.58,
+        seat_z_m=-0.75,
+    ),
+}
+
+
 def random_participant(
     rng: np.random.Generator, id: str = "random", population: dict[str, tuple[float, float]] | None = None
 ) -> Participant:
@@ -313,15 +344,17 @@ _RANDOM = re.compile(r"^(random|broad):(\d+)$")
 
 
 def participant(name: str) -> Participant:
-    """``"p1"``..``"p5"``, ``"random:<seed>"`` for a reproducible draw from the population, or
-    ``"broad:<seed>"`` for one from the wider training population (``BROAD_POPULATION``)."""
+    """``"p1"``..``"p5"``, a stand-in (``"lab1"``), ``"random:<seed>"`` for a reproducible draw from the
+    population, or ``"broad:<seed>"`` for one from the wider training population (``BROAD_POPULATION``)."""
     if name in PARTICIPANTS:
         return PARTICIPANTS[name]
+    if name in STAND_INS:
+        return STAND_INS[name]
     m = _RANDOM.match(name)
     if m:
         # The two populations get different streams: broad:7 is not random:7 with wider ranges.
         seed = int(m.group(2)) if m.group(1) == "random" else [int(m.group(2)), 0xB40AD]
         population = POPULATION if m.group(1) == "random" else BROAD_POPULATION
         return random_participant(np.random.default_rng(seed), id=name, population=population)
-    valid = ", ".join([*PARTICIPANTS, "random:<seed>", "broad:<seed>"])
+    valid = ", ".join([*PARTICIPANTS, *STAND_INS, "random:<seed>", "broad:<seed>"])
     raise ValueError(f"unknown participant {name!r}; valid names are {valid}")

@@ -27,7 +27,8 @@ from tests.web.test_observer import _playwright
 CHROMIUM = Path("/usr/bin/chromium")
 ARGS = ["--no-sandbox", "--use-gl=swiftshader", "--enable-unsafe-swiftshader"]
 
-pytestmark = pytest.mark.asyncio
+# a browser drawing on the CPU (swiftshader) and a service in one process: slow on a loaded machine
+pytestmark = [pytest.mark.asyncio, pytest.mark.timeout(300)]
 
 # Drives the emulated right hand along keyframes {t, p: hand position (XR), pinch}, interpolated on the
 # page's clock; `lost: true` keyframes disconnect the hand (tracking loss) until the next one.
