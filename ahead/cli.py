@@ -28,6 +28,7 @@ def _registrars() -> tuple[Callable[[Any], None], ...]:
     from ahead.eval import commands as evaluation
     from ahead.model import commands as model
     from ahead.perception import commands as perception
+    from ahead.report import commands as report
     from ahead.study import commands as study
     from ahead.ur import commands as ur
 
@@ -36,6 +37,7 @@ def _registrars() -> tuple[Callable[[Any], None], ...]:
         data.add_parsers,  # dataset generate | plot | info
         collect.add_parsers,  # operator, collect
         study.add_parsers,
+        report.add_parsers,  # report (recorded sessions: trials, React, accuracy, tracking)
         ur.add_parsers,  # emulate, robot check
         perception.add_parsers,  # markers
         model.add_train,

@@ -13,7 +13,7 @@ Measures, per trial and phase:
   the palm is when the transport can begin (the robot holds the object). "Motion toward the correct
   target" is read from the robot, not the controller: the TCP approaches the target's hover point at
   >= 0.05 m/s while the controller's goal is that target (a commit, or a preview whose neighbourhood
-  holds it).
+  holds it). The rule lives in ``ahead.report.reaction``, shared with ``ahead report``.
 * **Wrong commits**: commits to anything but the trial's target, out of all commits.
 * **Success**: the object rests inside its slot at the end; **completion**: from the first trial's
   start to the robot's last place.
@@ -38,6 +38,7 @@ from ahead.core.geometry import FloatArray
 from ahead.core.hand import PALM
 from ahead.core.scene import Scene
 from ahead.protocol.messages import Event, Frame, Select
+from ahead.report.reaction import ROBOT_BUSY, hover_point, placed_at, react
 from ahead.server import Service
 from ahead.synth.operator import ONSET_RADIUS_M, Interface, SyntheticOperator, TrialMotion
 from ahead.synth.participants import Participant
@@ -53,8 +54,6 @@ MOTION: Final[dict[str, Interface]] = {"ui": "ui", "dwell": "dwell", "nearest": 
 INTERFACES: Final = {"ui": "ui", "dwell": "dwell", "nearest": "follow", "ahead": "headset"}
 PAPER_REACT: Final = {"React_obj [s]": (3.7, 3.0, 1.5, 0.9), "React_slot [s]": (4.5, 2.3, 2.2, 0.8)}
 
-APPROACH_SPEED_M_S: Final = 0.05  # TCP speed toward the target that counts as moving toward it
-ARRIVED_M: Final = 0.02  # already at the target's hover point
 WAIT_CHUNK_S: Final = 0.2  # the operator checks the twin this often while waiting
 ROBOT_TIMEOUT_S: Final = 30.0  # headset time the operator waits for the robot before giving up
 RATE_HZ: Final = 60.0
@@ -107,7 +106,7 @@ class TwinOperator:
     """
 
     # Robot states of a grasp or place sequence in progress (RobotMsg.state).
-    BUSY: Final = frozenset({"descend", "close", "lift", "open", "retreat"})
+    BUSY: Final = ROBOT_BUSY
 
     def __init__(self, url: str, person: Participant, interface: Interface, *, seed: int, speed: float = 0.0):
         self.person = person
@@ -143,13 +142,7 @@ class TwinOperator:
 
     def _placed_at(self, since: float) -> float | None:
         """When the robot, having let go after ``since``, finished its place sequence."""
-        let_go = False
-        for m in self._robot_since(since):
-            if m["holding_id"] is None and m["state"] in self.BUSY:
-                let_go = True
-            elif let_go and m["holding_id"] is None:
-                return float(m["t"])
-        return None
+        return placed_at(self.client.received.robot, since)
 
     # ------------------------------------------------------------------ trials
 
@@ -261,43 +254,10 @@ def measure(r: TrialRecord, received: Received, scene: RobotScene, h_clear: floa
     cal = scene.calibration
     obj = scene.object(r.object_id)
     slot = scene.slot(r.slot_id)
-    up = np.array([0.0, 0.0, h_clear])
-    r.react_obj = _react(robot, obj_phase, r.object_id, obj.centre + up, r.onset_obj, cal)
+    obj_hover, slot_hover = hover_point(obj.centre, h_clear), hover_point(slot.centre, h_clear)
+    r.react_obj = react(robot, obj_phase, r.object_id, obj_hover, r.onset_obj, cal)
     if r.onset_slot is not None:
-        r.react_slot = _react(robot, slot_phase, r.slot_id, slot.centre + up, r.onset_slot, cal)
-
-
-def _react(
-    robot: list[dict[str, Any]],
-    transitions: list[dict[str, Any]],
-    target: str,
-    hover: FloatArray,
-    onset: float,
-    cal: Any,
-) -> float | None:
-    def consistent(t: float) -> bool:
-        latest = None
-        for c in transitions:
-            if c["t"] <= t:
-                latest = c
-        if latest is None:
-            return False
-        if latest["state"] in ("commit", "grasp", "place"):
-            return bool(latest["target_id"] == target)
-        return latest["state"] == "preview" and target in (latest.get("candidates") or [])
-
-    prev: tuple[float, float] | None = None
-    for m in robot:
-        p = cal.point_to_robot(m["tcp"]["position"])
-        d = float(np.linalg.norm(p - hover))
-        t = float(m["t"])
-        if t >= onset and consistent(t):
-            if d <= ARRIVED_M:
-                return max(0.0, t - onset)
-            if prev is not None and t > prev[0] and (prev[1] - d) / (t - prev[0]) >= APPROACH_SPEED_M_S:
-                return max(0.0, t - onset)
-        prev = (t, d)
-    return None
+        r.react_slot = react(robot, slot_phase, r.slot_id, slot_hover, r.onset_slot, cal)
 
 
 # --------------------------------------------------------------------------------------- running
