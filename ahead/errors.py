@@ -10,7 +10,9 @@
     ├── SessionError                   a message is valid but not allowed now (hello, role, auth)
     ├── RecordingError(OSError)        a recording cannot be written or read
     ├── ControllerError                the controller was asked for an illegal transition (a bug)
-    └── RobotError                     a robot driver refuses or fails (safety, connection)
+    ├── RobotError                     a robot driver refuses or fails (safety, connection)
+    ├── PerceptionError(ValueError)    a camera, camera file, marker layout or board cannot be used
+    └── StudyDataError(ValueError)     a user study's ratings or React file cannot be analysed
 """
 
 from __future__ import annotations
@@ -64,3 +66,7 @@ class RobotError(AheadError):
 
 class PerceptionError(AheadError, ValueError):
     """A camera, calibration file, marker layout or board that perception cannot use (named in the text)."""
+
+
+class StudyDataError(AheadError, ValueError):
+    """A user study's ratings or React file that cannot be analysed; the message names row, column and fix."""

@@ -74,6 +74,17 @@ def react_table(
     return "\n".join(lines) + "\n"
 
 
+def friedman_table(measures: Measures, conditions: Sequence[str]) -> str:
+    """Each measure's omnibus test in full: participants N, conditions k, df = k - 1, chi2, p, Kendall's W."""
+    _checked(measures, conditions)
+    lines = [_row(["Measure", "N", "k", "df", "χ²", "p", "W", "Sig."]), _row(["---", *[":---:"] * 7])]
+    for label, data in measures.items():
+        f = friedman(data)
+        row = [label, str(f.n), str(f.k), str(f.k - 1), _num(f.chi2), _p(f.p), _num(f.w)]
+        lines.append(_row([*row, CHECK if f.significant else DASH]))
+    return "\n".join(lines) + "\n"
+
+
 def posthoc_table(measures: Measures, conditions: Sequence[str]) -> str:
     """Holm-corrected Wilcoxon signed-rank tests for every measure whose Friedman test is significant.
 
@@ -113,15 +124,24 @@ def box_plots(
     path: Path,
     *,
     paper: Mapping[str, Sequence[float]] | None = None,
+    columns: int | None = None,
+    title: str = "User study: per-participant measures by condition",
 ) -> Path:
     """One panel per measure: a box per condition, each participant as a jittered point, and, where ``paper``
     gives that measure's published means (in ``conditions`` order), red diamonds to compare against.
+
+    Panels sit in one row, or in a grid of ``columns`` panels a row (for many measures).
     """
     _checked(measures, conditions)
     n = len(measures)
-    fig = Figure(figsize=(4.2 * n, 4.0), layout="constrained")
+    wide = n if columns is None else max(1, min(columns, n))
+    rows = math.ceil(n / wide)
+    fig = Figure(figsize=(4.2 * wide, 4.0 * rows), layout="constrained")
     FigureCanvasAgg(fig)
-    axes = fig.subplots(1, n, squeeze=False)[0]
+    grid = fig.subplots(rows, wide, squeeze=False).ravel()
+    for spare in grid[n:]:
+        spare.set_visible(False)
+    axes = grid[:n]
     rng = np.random.default_rng(0)  # fixed jitter: the same data always draws the same figure
     xs = np.arange(1, len(conditions) + 1)
     for ax, (label, data) in zip(axes, measures.items(), strict=True):
@@ -140,7 +160,7 @@ def box_plots(
         ax.set_xlabel("Condition")
         ax.set_ylabel(label)
         ax.grid(axis="y", alpha=0.3)
-    fig.suptitle("User study: per-participant measures by condition")
+    fig.suptitle(title)
     path.parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(path, dpi=120)
     return path

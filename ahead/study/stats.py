@@ -122,12 +122,42 @@ class PairTest:
     median_diff: float
 
 
+# scipy's bound: with ties or zero differences, up to this many pairs its p is a permutation test over all
+# 2**n sign flips, beyond it the normal approximation.
+PERMUTATION_MAX_N = 13
+
+
 def _wilcoxon(x: np.ndarray, y: np.ndarray) -> tuple[float, float]:
     """Two-sided signed-rank test dropping zero differences; no differences at all means no evidence (p=1)."""
-    if not np.any(x - y):
+    d = x - y
+    if not np.any(d):
         return 0.0, 1.0
+    moved = np.abs(d[d != 0])
+    if d.size <= PERMUTATION_MAX_N and (moved.size < d.size or np.unique(moved).size < moved.size):
+        return _signed_rank_permutation(d)
     res = stats.wilcoxon(x, y, zero_method="wilcox", alternative="two-sided")
     return float(res.statistic), float(res.pvalue)
+
+
+def _signed_rank_permutation(d: np.ndarray) -> tuple[float, float]:
+    """What ``stats.wilcoxon`` returns for ties or zeros in at most 13 pairs (Likert ratings), in ms.
+
+    scipy runs an exact permutation test there, re-ranking each of the 2**n sign flips in Python (seconds a
+    test at n = 13). A flip changes no absolute difference, so the ranks are computed once and the statistic,
+    the positive rank sum R+, is vectorised; the p-value is scipy's (tests/study/test_stats.py compares).
+    """
+    ranks = np.zeros(d.size)
+    moved = d != 0  # Wilcoxon's zero method: zero differences take no rank
+    ranks[moved] = stats.rankdata(np.abs(d[moved]))
+
+    def r_plus(flipped: np.ndarray, axis: int) -> np.ndarray:
+        return np.asarray(np.sum((flipped > 0) * ranks, axis=axis))
+
+    res = stats.permutation_test(
+        (d,), r_plus, permutation_type="samples", vectorized=True, n_resamples=np.inf, alternative="two-sided"
+    )
+    plus = float(r_plus(d, -1))
+    return min(plus, float(ranks.sum()) - plus), float(res.pvalue)
 
 
 def posthoc_wilcoxon(data: ArrayLike, names: Sequence[str], alpha: float = 0.05) -> list[PairTest]:

@@ -8,8 +8,9 @@ from itertools import pairwise
 
 import numpy as np
 import pytest
+from scipy import stats
 
-from ahead.study.stats import describe, friedman, holm, latin_square, order_for, posthoc_wilcoxon
+from ahead.study.stats import _wilcoxon, describe, friedman, holm, latin_square, order_for, posthoc_wilcoxon
 
 CONDITIONS = ["UI", "Dwell", "Nearest", "AHEAD"]
 
@@ -148,3 +149,14 @@ def test_posthoc_pairs_holm_and_direction() -> None:
     assert all(t.significant == (t.p_holm < 0.05) for t in tests)
     with pytest.raises(ValueError, match="names"):
         posthoc_wilcoxon(data, CONDITIONS[:3])
+
+
+def test_tied_wilcoxon_permutation_path_is_scipys() -> None:
+    # Likert-like ties and zeros in <= 13 pairs: scipy's exact permutation test, computed faster here.
+    rng = np.random.default_rng(5)
+    for n in (4, 6, 8, 8):
+        x, y = rng.integers(0, 4, n).astype(float), rng.integers(0, 4, n).astype(float)
+        if not np.any(x - y):
+            continue
+        ref = stats.wilcoxon(x, y, zero_method="wilcox", alternative="two-sided")
+        assert _wilcoxon(x, y) == (float(ref.statistic), float(ref.pvalue))
