@@ -81,7 +81,30 @@ def _fixed(args: argparse.Namespace) -> int:
     out = args.out if args.out != Path("runs/eval") else Path("runs/eval-fixed")
     evaluate_sets(sets, methods, out, primary=first, progress=not args.no_progress)
     report = (out / "report.md").read_text()
-    print(report.split("\n## ")[0])
+    named = [_pair(item, "--checkpoints")[0] for item in args.checkpoints]
+    if len(named) >= 2:
+        from ahead.eval.paired import paired_difference
+
+        a, b = named[0], named[-1]
+        lines = [
+            "",
+            f"## {b} against {a} on {args.dataset.name}, per trial",
+            "",
+            "Top-1 of each trial's windows, averaged over trials; the difference with its 95 % paired "
+            "bootstrap interval over trials (ahead/eval/paired.py).",
+            "",
+            f"| phase | trials | {a} | {b} | difference | 95 % interval |",
+            "|---|---|---|---|---|---|",
+        ]
+        for d in paired_difference(sets[args.dataset.name], methods, a, b):
+            lines.append(
+                f"| {d.target} | {d.episodes} | {d.top1_a:.3f} | {d.top1_b:.3f} | {d.diff:+.3f} | "
+                f"[{d.low:+.3f}, {d.high:+.3f}] |"
+            )
+        paired = "\n".join(lines) + "\n"
+        (out / "report.md").write_text(report + paired)
+        report = report.split("\n## ")[0] + paired
+    print(report.split("\n## Held")[0] if "## Held" in report else report)
     print(f"report: {out / 'report.md'}")
     return 0
 

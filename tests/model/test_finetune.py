@@ -112,4 +112,5 @@ def test_cli_fine_tune_and_the_before_after_table(
     assert main([*ev, "--out", str(out), "--no-progress"]) == 0
     table = capsys.readouterr().out
     assert "before obj T1/T3" in table and "after obj T1/T3" in table and "nearest obj" in table
+    assert "after against before" in table and "95 % interval" in table  # the paired per-trial comparison
     assert (out / "metrics.json").is_file()
