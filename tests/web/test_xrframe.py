@@ -47,3 +47,14 @@ def test_the_client_frame_is_valid_and_its_palm_is_the_injected_one(produced: di
     assert np.allclose(palm_unity, palm_xr * [1, 1, -1])
     assert first.tracked and not lost.tracked
     assert sample.t == pytest.approx(10.0)
+
+
+def test_the_browser_clients_node_tests_pass() -> None:
+    """web/test/*.test.js (frames, placement, interaction, replay, the XR frame) under `node --test`."""
+    node = shutil.which("node")
+    if node is None:
+        pytest.skip("no node on PATH: the browser client's pure functions run under Node 20")
+    tests = sorted(str(p) for p in (ROOT / "web" / "test").glob("*.test.js"))
+    assert tests, "no node tests found in web/test"
+    out = subprocess.run([node, "--test", *tests], cwd=ROOT, capture_output=True, text=True, timeout=120)
+    assert out.returncode == 0, out.stdout[-3000:] + out.stderr[-2000:]
