@@ -51,6 +51,7 @@ from ahead.errors import PerceptionError
 from ahead.perception.aruco import charuco_board, dictionary
 from ahead.perception.intrinsics import Intrinsics
 from ahead.perception.layout import MarkerLayout, MarkerSpec, ObjectMarkers
+from ahead.perception.transforms import look_at  # re-exported: the renders' camera poses
 
 __all__ = [
     "BOX_INSET_M",
@@ -95,25 +96,6 @@ def box_extents_rh(size_unity: Sequence[float]) -> tuple[float, float, float]:
     """An object's extents along its right-handed body axes (x_r = z_u, y_r = -x_u, z_r = y_u)."""
     sx, sy, sz = (float(v) for v in size_unity)
     return (sz, sx, sy)
-
-
-def look_at(eye: npt.ArrayLike, target: npt.ArrayLike, up: npt.ArrayLike = (0.0, 0.0, 1.0)) -> FloatArray:
-    """T_base_cam of a camera at ``eye`` looking at ``target``, OpenCV's axes (x right, y down, z forward),
-    with ``up`` pointing up in the image."""
-    e = np.asarray(eye, dtype=np.float64)
-    z = np.asarray(target, dtype=np.float64) - e
-    if np.linalg.norm(z) < 1e-9:
-        raise ValueError("look_at: eye and target coincide")
-    z /= np.linalg.norm(z)
-    x = np.cross(z, np.asarray(up, dtype=np.float64))
-    if np.linalg.norm(x) < 1e-9:
-        raise ValueError("look_at: the view direction is parallel to up")
-    x /= np.linalg.norm(x)
-    y = np.cross(z, x)
-    out = np.eye(4)
-    out[:3, :3] = np.column_stack([x, y, z])
-    out[:3, 3] = e
-    return out
 
 
 def pinhole_intrinsics(image_size: tuple[int, int], fovy_deg: float) -> Intrinsics:

@@ -22,7 +22,7 @@ __all__ = [
     "compose",
     "from_rvec_tvec",
     "invert",
-    "look_at_base",
+    "look_at",
     "make_pose",
     "pose_to_unity",
     "rotation_angle_deg",
@@ -88,16 +88,17 @@ def rotation_angle_deg(a: FloatArray, b: FloatArray) -> float:
     return float(np.degrees(np.arccos(np.clip(c, -1.0, 1.0))))
 
 
-def look_at_base(
-    eye: npt.ArrayLike, target: npt.ArrayLike, up: npt.ArrayLike = (0.0, 0.0, 1.0)
-) -> FloatArray:
-    """T_base_cam of a camera at ``eye`` looking at ``target`` (OpenCV axes: x right, y down, z forward)."""
+def look_at(eye: npt.ArrayLike, target: npt.ArrayLike, up: npt.ArrayLike = (0.0, 0.0, 1.0)) -> FloatArray:
+    """T_base_cam of a camera at ``eye`` looking at ``target``, OpenCV's axes (x right, y down, z forward),
+    with ``up`` pointing up in the image."""
     e = np.asarray(eye, dtype=np.float64)
     z = np.asarray(target, dtype=np.float64) - e
+    if np.linalg.norm(z) < 1e-9:
+        raise ValueError("look_at: eye and target coincide")
     z /= np.linalg.norm(z)
     x = np.cross(z, np.asarray(up, dtype=np.float64))
     if np.linalg.norm(x) < 1e-9:
-        raise ValueError("look_at_base: the view direction is parallel to up")
+        raise ValueError("look_at: the view direction is parallel to up")
     x /= np.linalg.norm(x)
     y = np.cross(z, x)
     return make_pose(np.column_stack([x, y, z]), e)

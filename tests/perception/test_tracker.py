@@ -12,7 +12,7 @@ from ahead.perception.intrinsics import Intrinsics
 from ahead.perception.layout import MarkerLayout, MarkerSpec, ObjectMarkers
 from ahead.perception.pose import FramePoses, ObjectPose
 from ahead.perception.tracker import Tracker, TrackerConfig
-from ahead.perception.transforms import compose, invert, look_at_base, make_pose, rotation_angle_deg
+from ahead.perception.transforms import compose, invert, look_at, make_pose, rotation_angle_deg
 
 CONFIG = load_config()
 CAL = CONFIG.calibration.build()
@@ -29,7 +29,7 @@ SCENE = Scene(
     )
 )
 # the camera above the operator's side of the table, looking at its centre (robot base frame)
-T_BASE_CAM = look_at_base(CAL.point_to_robot([0.0, 0.8, -0.7]), CAL.point_to_robot([0.0, 0.0, 0.0]))
+T_BASE_CAM = look_at(CAL.point_to_robot([0.0, 0.8, -0.7]), CAL.point_to_robot([0.0, 0.0, 0.0]))
 
 
 def _true_pose(obj_id: str) -> np.ndarray:
