@@ -23,7 +23,13 @@ from ahead.synth.operator import (
     SyntheticOperator,
     TrialMotion,
 )
-from ahead.synth.participants import PARTICIPANTS, POPULATION, participant, random_participant
+from ahead.synth.participants import (
+    BROAD_POPULATION,
+    PARTICIPANTS,
+    POPULATION,
+    participant,
+    random_participant,
+)
 
 ROOT = Path(__file__).resolve().parents[2]
 THUMB_TIP = OPENXR_JOINTS.index("thumb_tip")
@@ -379,8 +385,12 @@ def test_participant_lookup_and_population() -> None:
     assert participant("p3") is PARTICIPANTS["p3"]
     assert participant("random:7") == participant("random:7")
     assert participant("random:7") != participant("random:8")
-    with pytest.raises(ValueError, match=r"p1, p2, p3, p4, p5, random:<seed>"):
+    with pytest.raises(ValueError, match=r"p1, p2, p3, p4, p5, lab1, random:<seed>"):
         participant("p6")
+    # the fine-tuning stand-in is unlike the training population: outside its ranges in several traits
+    lab1 = participant("lab1")
+    outside = [n for n, (lo, hi) in BROAD_POPULATION.items() if not lo <= getattr(lab1, n) <= hi]
+    assert len(outside) >= 3, outside
     rng = np.random.default_rng(0)
     for _ in range(20):
         rp = random_participant(rng)
