@@ -2,6 +2,10 @@
 server:
   host: 127.0.0.1        # loopback only; a LAN address needs auth_token (or --insecure)
   port: 8765
+  # hello_timeout_s: 10       # a connection without an accepted hello by then is closed
+  # max_pending: 64           # connections without an accepted hello, in all: more get HTTP 503
+  # max_pending_per_address: 16  # ... and from one address
+  # max_clock_jump_s: 5       # a frame's t further ahead of the previous frame is refused (timestamp_jump)
 window:
   frames: 30             # T (paper III-A.1)
   seconds: 0.5
@@ -21,6 +25,7 @@ controller:              # the preview/commit policy (III-D); distances come fro
   switch_s: 0.1          # ...and replaced only after a challenger stays above it this long
   r_nbr: 0.3             # preview neighbourhood: Top-3 nearest within this radius, metres
   commit_p: 0.95         # ours: a commit also needs the latched target this probable now (docs/controller.md)
+  hold_after_s: 0.1      # no frame from the headset this long (frozen or dead): the arm holds until frames return
 recording:
   enabled: true
   dir: recordings

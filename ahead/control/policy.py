@@ -95,6 +95,12 @@ class PolicyConfig(BaseModel):
         description="a commit (or a switch) also needs the latched hypothesis at or above this probability "
         "in the frame itself (a latch outlives its evidence); none: the paper's rule",
     )
+    hold_after_s: float = Field(
+        default=0.1,
+        gt=0,
+        description="no frame from the controller for this long: the arm holds as for a tracking loss "
+        "(a frozen or a dead headset alike), and resumes when frames come back",
+    )
 
 
 @dataclass(frozen=True, slots=True)

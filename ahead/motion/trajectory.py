@@ -37,6 +37,13 @@ class CartesianLimits:
     yaw_velocity: float = 1.5  # rad/s
     yaw_acceleration: float = 5.0  # rad/s^2
     yaw_jerk: float = 30.0  # rad/s^3
+    # A hold brakes harder than a move (a protective stop, as MoveIt Servo's or the UR controller's):
+    # 0.5 m/s to rest in ~0.07 s and ~2 cm. The linear ones bound the TCP's deceleration vector, not
+    # each axis; 10 m/s^2 at the UR10e's ~1 m reach is ~10 rad/s^2 at the base joints.
+    stop_acceleration: float = 10.0  # m/s^2
+    stop_jerk: float = 500.0  # m/s^3
+    stop_yaw_acceleration: float = 30.0  # rad/s^2
+    stop_yaw_jerk: float = 1000.0  # rad/s^3
 
     def __post_init__(self) -> None:
         for name, value in vars(self).items():
@@ -60,16 +67,31 @@ class CartesianTrajectory:
         self._inp = InputParameter(4)
         self._out = OutputParameter(4)
         self._inp.synchronization = Synchronization.Phase
-        lim = self.limits
-        self._inp.max_acceleration = [lim.acceleration] * 3 + [lim.yaw_acceleration]
-        self._inp.max_jerk = [lim.jerk] * 3 + [lim.yaw_jerk]
         self._set_velocity(None)
         self._active = False  # a target (or a stop) is being tracked
         self.reset(np.zeros(4))
 
     def _set_velocity(self, linear: float | None) -> None:
-        v = self.limits.velocity if linear is None else min(linear, self.limits.velocity)
-        self._inp.max_velocity = [v] * 3 + [self.limits.yaw_velocity]
+        """The limits of a move (also restores them after a stop's)."""
+        lim = self.limits
+        v = lim.velocity if linear is None else min(linear, lim.velocity)
+        self._inp.max_velocity = [v] * 3 + [lim.yaw_velocity]
+        self._inp.max_acceleration = [lim.acceleration] * 3 + [lim.yaw_acceleration]
+        self._inp.max_jerk = [lim.jerk] * 3 + [lim.yaw_jerk]
+
+    def _set_stop_limits(self) -> None:
+        """The stop's limits: the linear ones spread over the axes along the current velocity, so that
+        the TCP's deceleration (a vector) stays within ``stop_acceleration`` whatever the direction."""
+        lim = self.limits
+        v = np.abs(np.asarray(self._inp.current_velocity[:3], dtype=np.float64))
+        a = np.abs(np.asarray(self._inp.current_acceleration[:3], dtype=np.float64))
+        speed = float(np.linalg.norm(v))
+        share = v / speed if speed > 1e-9 else np.full(3, 1 / math.sqrt(3))
+        # an axis at rest still needs room to undo its acceleration (never below the move's limits)
+        acc = np.maximum(lim.stop_acceleration * share, np.maximum(a, lim.acceleration / math.sqrt(3)))
+        jerk = np.maximum(lim.stop_jerk * share, lim.jerk / math.sqrt(3))
+        self._inp.max_acceleration = [*acc.tolist(), lim.stop_yaw_acceleration]
+        self._inp.max_jerk = [*jerk.tolist(), lim.stop_yaw_jerk]
 
     def reset(self, pose4: npt.ArrayLike) -> None:
         """Put the set-point at ``pose4`` at rest, with no target."""
@@ -100,13 +122,14 @@ class CartesianTrajectory:
         self._active = True
 
     def stop(self) -> None:
-        """Brake to rest as fast as the acceleration and jerk limits allow, wherever that ends.
+        """Brake to rest under the stop limits (``stop_acceleration``, ``stop_jerk``), wherever that ends.
 
         Ruckig's velocity interface brings the velocity to zero without the overshoot-and-return that a
-        position target at the current point would need.
+        position target at the current point would need. The move's limits return with the next target.
         """
         if not self._active and not np.any(self.velocity):
             return
+        self._set_stop_limits()
         self._inp.control_interface = ControlInterface.Velocity
         self._inp.target_velocity = [0.0] * 4
         self._inp.target_acceleration = [0.0] * 4
@@ -158,6 +181,11 @@ class CartesianTrajectory:
         """Jerk of the last step (zero at rest)."""
         out: FloatArray = np.array(self._out.new_jerk, dtype=np.float64) if self._active else np.zeros(4)
         return out
+
+    @property
+    def braking(self) -> bool:
+        """A stop is under way (under the stop limits)."""
+        return self._active and self._inp.control_interface == ControlInterface.Velocity
 
     @property
     def at_target(self) -> bool:

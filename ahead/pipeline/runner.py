@@ -1,6 +1,7 @@
 """The session pipeline: typed stages called in order over one ``SessionState``, outputs to a sink.
 
     start_session / end_session     explicit calls; they change the session state
+    stale               no frame for a while (the service's watchdog): the tracking hold
     change_scene / move_objects
     frame(FrameIn)      resample -> transform -> intent -> controller -> arm; sink: transitions,
                         then the prediction, then the arm's state when one is due
@@ -100,6 +101,12 @@ class Pipeline:
                     self._hold()
                 self.state.end()
 
+    async def stale(self, t: float, reason: str) -> None:
+        """The controller's frames stopped (``t``: now, headset time): the arm holds as for a tracking
+        loss; the next ready frame resumes it."""
+        async with self._lock:
+            await self._guarded(self._stale, t, reason)
+
     async def change_scene(self, scene: Scene) -> None:
         async with self._lock:
             await self._guarded(self._scene, scene)
@@ -140,6 +147,10 @@ class Pipeline:
             self._call(self.arm.name, self.arm.start)
         if self.collect is not None:
             await self._collected(self._call("collect", self.collect.start))
+
+    async def _stale(self, t: float, reason: str) -> None:
+        if self.control is not None:
+            await self._transitions(self._call(self.control.name, self.control.stale, t, reason))
 
     async def _scene(self, scene: Scene) -> None:
         self.state.set_scene(scene)

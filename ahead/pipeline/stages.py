@@ -144,6 +144,10 @@ class ControlStage:
     def interaction(self, interaction: Interaction) -> list[Transition]:
         return self.controller.on_interaction(interaction, self.palm)
 
+    def stale(self, t: float, reason: str) -> list[Transition]:
+        """No frame for a while (the service's watchdog): the tracking hold, once per stall."""
+        return self.controller.on_hold(t, reason)
+
     def end(self) -> list[Transition]:
         last = self.controller.transitions
         return self.controller.end_session(last[-1].t if last else 0.0)

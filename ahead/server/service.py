@@ -104,6 +104,11 @@ class Service:
         self._observer_sends: set[asyncio.Future[None]] = set()
         self._server: Server | None = None
         self._flusher: asyncio.Task[None] | None = None
+        # The frame staleness rule: the controller's newest frame (monotonic arrival, headset t); the
+        # session's watchdog holds the arm once per stall when it gets older than hold_after_s.
+        self._watchdog: asyncio.Task[None] | None = None
+        self._last_frame: tuple[float, float] | None = None
+        self._stalled = False
         # Frame-to-output latencies (ns) of the most recent intents, for benchmarks and `inspect`.
         self.latencies_ns: deque[int] = deque(maxlen=100_000)
         self.counters = {"frames": 0, "intents": 0, "errors_sent": 0, "sessions": 0, "failed_sessions": 0}
@@ -242,6 +247,7 @@ class Service:
 
     async def frame(self, item: FrameIn) -> None:
         self.counters["frames"] += 1
+        self._last_frame, self._stalled = (time.monotonic(), item.frame.t), False
         await self.pipeline.frame(item)
 
     async def event(self, item: EventIn) -> None:
@@ -316,11 +322,40 @@ class Service:
         except BaseException:
             await self.close_session(session)
             raise
+        if self.robot is not None:
+            self._last_frame, self._stalled = None, False
+            self._watchdog = asyncio.create_task(self._watch_frames(session), name=f"watchdog-{session_id}")
         return session
+
+    async def _watch_frames(self, session: Session) -> None:
+        """The frame staleness rule: no frame for ``controller.hold_after_s`` -> the arm holds (the
+        tracking hold), whether the headset froze with its socket open or died without a close (the
+        keepalive would take tens of seconds). Checks every 20 ms at most; the next frame resumes."""
+        after = self.config.controller.hold_after_s
+        every = min(0.02, after / 5)
+        while self.controller is session:
+            await asyncio.sleep(every)
+            last = self._last_frame
+            if last is None or self._stalled:
+                continue
+            age = time.monotonic() - last[0]
+            if age < after:
+                continue
+            self._stalled = True
+            log.warning("session %s: no frame for %.3f s; the arm holds", session.id, age)
+            try:
+                await self.pipeline.stale(last[1] + age, f"no frame for {age:.2f} s")
+            except Exception:  # a stage failed: the pipeline held the arm and logged it
+                log.exception("session %s: the staleness hold failed", session.id)
 
     async def close_session(self, session: Session) -> None:
         if self.controller is session:
             self.controller = None  # another controller may connect from now on
+            watchdog, self._watchdog = self._watchdog, None
+            if watchdog is not None and watchdog is not asyncio.current_task():
+                watchdog.cancel()
+                with contextlib.suppress(asyncio.CancelledError):
+                    await watchdog
             try:
                 await self.pipeline.end_session()  # its last transitions still go to its recording
             finally:

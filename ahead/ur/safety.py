@@ -104,6 +104,12 @@ class SafetyLimits(BaseModel):
     workspace: Workspace = Field(default_factory=Workspace)
     tcp_speed: float = Field(default=1.0, gt=0, description="TCP speed limit, m/s")
     tcp_acceleration: float = Field(default=5.0, gt=0, description="TCP acceleration limit, m/s^2")
+    brake_acceleration: float = Field(
+        default=12.0,
+        gt=0,
+        description="TCP deceleration limit while slowing down (a hold brakes at the motion layer's "
+        "stop_acceleration, 10 m/s^2), m/s^2",
+    )
     joint_speed_scale: float = Field(
         default=1.0, gt=0, le=1.0, description="fraction of the UR10e's joint speed limits allowed"
     )
@@ -176,12 +182,13 @@ class SetpointGuard:
                 f"over the {self.limits.tcp_speed:.2f} m/s limit"
             )
         v_before = (tcps[-1 - n] - tcps[-1 - 2 * n]) / window
-        a = float(np.linalg.norm(v - v_before)) / window
-        if a > self.limits.tcp_acceleration * slack:
-            raise SafetyError(
-                f"TCP would accelerate at {a:.1f} m/s^2, "
-                f"over the {self.limits.tcp_acceleration:.1f} m/s^2 limit"
-            )
+        dv = v - v_before
+        a = float(np.linalg.norm(dv)) / window
+        slower = float(np.linalg.norm(v)) <= float(np.linalg.norm(v_before))
+        braking = slower and float(np.dot(dv, v_before)) < 0
+        limit = max(self.limits.tcp_acceleration, self.limits.brake_acceleration if braking else 0.0)
+        if a > limit * slack:
+            raise SafetyError(f"TCP would accelerate at {a:.1f} m/s^2, over the {limit:.1f} m/s^2 limit")
         self._q, self._tcp, self._v = q.copy(), tcp, v
         self._tcps.append(tcp)
         return q

@@ -88,11 +88,15 @@ class Rig:
                 return
         raise AssertionError(f"still {self.ex.phase} after {limit} ticks")
 
-    def cartesian_limits_held(self, start: int = 0) -> None:
-        """Finite differences of the TCP and yaw set-points stay within the per-axis limits."""
-        pose = np.array([[*sp.tcp, sp.yaw] for sp in self.log[start:]])
+    def cartesian_limits_held(self, start: int = 0, end: int | None = None, stop: bool = False) -> None:
+        """Finite differences of the TCP and yaw set-points stay within the per-axis limits (a hold's
+        braking: within the stop limits)."""
+        pose = np.array([[*sp.tcp, sp.yaw] for sp in self.log[start:end]])
         top = {1: (LIN.velocity, LIN.yaw_velocity), 2: (LIN.acceleration, LIN.yaw_acceleration)}
         top[3] = (LIN.jerk, LIN.yaw_jerk)
+        if stop:
+            top[2] = (LIN.stop_acceleration, LIN.stop_yaw_acceleration)
+            top[3] = (LIN.stop_jerk, LIN.stop_yaw_jerk)
         for order, (lin, ang) in top.items():
             deriv = np.abs(np.diff(pose, n=order, axis=0)) / DT**order
             assert deriv[:, :3].max() <= lin * TOL + 1e-9, (order, deriv[:, :3].max())
@@ -239,8 +243,9 @@ def test_hold_brakes_and_drops_the_pending_hover(kin: UR10eKinematics) -> None:
     rig.run()
     assert rig.log[-1].phase == "hold"
     assert np.linalg.norm(rig.log[-1].tcp - [0.9, -0.4, 0.35]) > 0.05  # stopped on the way
-    assert (len(rig.log) - stopped_at) * DT < 0.6
-    rig.cartesian_limits_held()
+    assert (len(rig.log) - stopped_at) * DT < 0.15  # braked at the stop limits
+    rig.cartesian_limits_held(end=stopped_at)
+    rig.cartesian_limits_held(start=stopped_at - 3, stop=True)
 
 
 def test_hold_aborts_an_approach_but_not_a_descent(kin: UR10eKinematics) -> None:
@@ -261,7 +266,7 @@ def test_hold_aborts_an_approach_but_not_a_descent(kin: UR10eKinematics) -> None
     assert [e[1:] for e in rig.ex.events()] == [("grasped", "box")]
     assert rig.log[-1].phase == "hold"
     assert rig.log[-1].tcp[2] == pytest.approx(0.03 + CFG.h_clear)
-    rig.cartesian_limits_held()
+    rig.cartesian_limits_held(stop=True)  # the aborted approach braked under the stop limits
 
 
 def test_a_pause_keeps_the_grasp_and_place_but_drops_the_hover(kin: UR10eKinematics) -> None:

@@ -15,6 +15,8 @@ LIMITS = CartesianLimits()
 V_MAX = np.array([LIMITS.velocity] * 3 + [LIMITS.yaw_velocity])
 A_MAX = np.array([LIMITS.acceleration] * 3 + [LIMITS.yaw_acceleration])
 J_MAX = np.array([LIMITS.jerk] * 3 + [LIMITS.yaw_jerk])
+A_STOP = np.array([LIMITS.stop_acceleration] * 3 + [LIMITS.stop_yaw_acceleration])
+J_STOP = np.array([LIMITS.stop_jerk] * 3 + [LIMITS.stop_yaw_jerk])
 TOL = 1 + 1e-6
 
 
@@ -28,12 +30,14 @@ class Checker:
         self.steps = 0
 
     def step(self, v_max: FloatArray = V_MAX) -> FloatArray:
+        braking = self.traj.braking  # a stop brakes under the stop limits
         pos = self.traj.step()
         vel, acc = self.traj.velocity, self.traj.acceleration
+        a_max, j_max = (A_STOP, J_STOP) if braking else (A_MAX, J_MAX)
         assert np.all(np.abs(vel) <= v_max * TOL), vel
-        assert np.all(np.abs(acc) <= A_MAX * TOL), acc
-        assert np.all(np.abs(self.traj.jerk) <= J_MAX * TOL)
-        assert np.all(np.abs(acc - self.acc) / DT <= J_MAX * TOL)  # the jerk the samples show
+        assert np.all(np.abs(acc) <= a_max * TOL), acc
+        assert np.all(np.abs(self.traj.jerk) <= j_max * TOL)
+        assert np.all(np.abs(acc - self.acc) / DT <= j_max * TOL)  # the jerk the samples show
         assert np.all(np.abs(pos - self.pos) / DT <= V_MAX * TOL)
         self.acc, self.pos = acc, pos
         self.steps += 1

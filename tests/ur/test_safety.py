@@ -76,3 +76,26 @@ def test_joint_limit_and_workspace_and_tcp_speed() -> None:
 def test_an_unstarted_guard_refuses() -> None:
     with pytest.raises(SafetyError, match="reset"):
         SetpointGuard(SafetyLimits(), 0.008, KIN).check(ur10e.HOME_Q)
+
+
+def test_a_hold_brakes_harder_than_a_move_may_accelerate_and_passes_the_guard() -> None:
+    """A hold stops the arm at the motion layer's stop limits (10 m/s^2, issue 16); the guard lets the
+    TCP slow down that hard (brake_acceleration) while it still caps speeding up at tcp_acceleration."""
+    from ahead.motion.goals import HoldGoal
+
+    config = MotionConfig()
+
+    def run(limits: SafetyLimits) -> None:
+        ex = MotionExecutor(config, KIN, ur10e.HOME_Q)
+        g = SetpointGuard(limits, config.dt, KIN)
+        g.reset(ur10e.HOME_Q)
+        ex.goal(HoverGoal(np.array([0.8, -0.5, 0.05])))
+        q = ur10e.HOME_Q.copy()
+        for k in range(200):
+            if k == 60:  # mid-move, near top speed
+                ex.goal(HoldGoal())
+            q = g.check(ex.tick(q, GripperState(0.085, False, False)).q)
+
+    run(SafetyLimits())
+    with pytest.raises(SafetyError, match="accelerate"):
+        run(SafetyLimits(brake_acceleration=1.0))  # the old rule: braking capped like speeding up

@@ -1,0 +1,51 @@
+"""A hold stops the simulated UR10e quickly: within 0.15 s and 3 cm from the primitives' top speed,
+measured from the simulator's own TCP (the hardening issue; bench/hold.py prints the same at several
+speeds)."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from ahead.config import load_config
+from ahead.control.robot_scene import RobotScene
+from ahead.core.scene import Scene
+from ahead.motion.goals import HoldGoal, HoverGoal
+from plugins.ahead_plugins.robot.sim import SimConfig, SimRobot
+
+pytestmark = pytest.mark.asyncio
+
+
+@pytest.mark.parametrize("abort", [True, False])  # a session end / a tracking (or staleness) hold
+async def test_a_hold_mid_move_stops_the_arm_within_3_cm_and_0_15_s(abort: bool) -> None:
+    robot = SimRobot(SimConfig(clock="headset"))
+    await robot.start(RobotScene.build(Scene(), load_config(None, {}).calibration.build()))
+    try:
+        world, dt = robot.sim, robot.dt
+        robot.advance(0.0)
+        start = np.asarray(world.tcp()[0], dtype=np.float64)
+        # a fast hover 0.9 m across the front of the base (the hover point is h_clear below the TCP)
+        robot.goal(HoverGoal(start + np.array([0.0, -0.9, -robot.cfg.motion.h_clear])))
+        t, prev, speed = 0.0, start, 0.0
+        while speed < 0.45:  # mid-way, at cruise
+            t += dt
+            robot.advance(t)
+            pos = np.asarray(world.tcp()[0], dtype=np.float64)
+            speed, prev = float(np.linalg.norm(pos - prev) / dt), pos
+            assert t < 3.0, "the arm never got up to speed"
+        robot.goal(HoldGoal(abort=abort))
+        t_hold, at_hold, still_since = t, prev.copy(), None
+        while t - t_hold < 1.0:
+            t += dt
+            robot.advance(t)
+            pos = np.asarray(world.tcp()[0], dtype=np.float64)
+            v = float(np.linalg.norm(pos - prev) / dt)
+            prev = pos
+            still_since = (t if still_since is None else still_since) if v < 0.01 else None
+        assert still_since is not None
+        travel, stop_time = float(np.linalg.norm(prev - at_hold)), still_since - t_hold
+        assert travel < 0.03, f"the TCP moved {travel * 100:.1f} cm after the hold"
+        assert stop_time < 0.15, f"the TCP stood still {stop_time:.3f} s after the hold"
+        assert robot.state().status == "hold"
+    finally:
+        await robot.stop()
