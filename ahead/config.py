@@ -54,7 +54,18 @@ class ServerConfig(_Strict):
     max_message_bytes: int = Field(default=64 * 1024, ge=1024, description="larger messages are refused")
     max_rate_hz: float = Field(default=400.0, gt=0, description="sustained messages/s per connection")
     max_observers: int = Field(default=4, ge=0)
-    hello_timeout_s: float = Field(default=10.0, gt=0, description="connections that stay silent are closed")
+    hello_timeout_s: float = Field(
+        default=10.0, gt=0, description="a connection without an accepted hello by then is closed"
+    )
+    max_pending: int = Field(
+        default=64, ge=1, description="connections without an accepted hello, in all; more get HTTP 503"
+    )
+    max_pending_per_address: int = Field(
+        default=16, ge=1, description="connections without an accepted hello from one address; more get 503"
+    )
+    max_clock_jump_s: float = Field(
+        default=5.0, gt=0, description="a frame whose t jumps further ahead is refused (timestamp_jump)"
+    )
     allowed_origins: list[str] = Field(
         default_factory=list,
         description="browser pages on other origins (scheme://host[:port]) that may open the WebSocket; "

@@ -38,6 +38,7 @@ from ahead.protocol.messages import (
     Welcome,
     WindowSpec,
 )
+from ahead.protocol.session import CLOCK_REBASE_FRAMES
 
 ERROR_CODES: dict[str, str] = {
     "bad_json": "the text is not JSON",
@@ -46,7 +47,8 @@ ERROR_CODES: dict[str, str] = {
     "unknown_type": "`type` is not one of the client messages",
     "invalid_field": "a field is missing, misspelt, of the wrong type or out of range (NaN, inf, "
     f"|position| > {MAX_ABS_POSITION_M:g} m, not 26 joints, non-unit quaternion...)",
-    "too_large": "the message is longer than `max_message_bytes` (see `welcome`)",
+    "too_large": "the message is longer than `max_message_bytes` UTF-8 bytes (see `welcome`)",
+    "binary_message": "a binary WebSocket message; send JSON as a text frame (the message is dropped)",
     "rate_limited": "more messages per second than `max_rate_hz` (see `welcome`)",
     "hello_required": "a message other than `hello` arrived before the hello",
     "duplicate_hello": "a second `hello` on the same connection",
@@ -55,8 +57,12 @@ ERROR_CODES: dict[str, str] = {
     "controller_busy": "**fatal** - another client already controls the robot; connect as `observer`",
     "observers_full": "**fatal** - the server's observer limit is reached",
     "observer_read_only": "an observer sent a frame, event or select",
-    "hello_timeout": "**fatal** - no hello within 10 s of connecting",
+    "hello_timeout": "**fatal** - no hello accepted within 10 s of connecting (`server.hello_timeout_s`), "
+    "whatever else arrived meanwhile",
     "timestamp_backwards": "a `frame` (or `event`/`select`) is older than the previous one of its kind",
+    "timestamp_jump": "a `frame`'s `t` is more than `server.max_clock_jump_s` (5 s) ahead of the previous "
+    "frame; it is dropped and the session stays on its clock, unless "
+    f"{CLOCK_REBASE_FRAMES} consecutive frames agree on the new clock (then the session follows it)",
     "unknown_object": "an `object_id` or `id` that the scene does not contain",
     "unknown_slot": "a `slot_id` or `id` that the scene does not contain",
     "internal_error": "**fatal** - a server stage failed on this session (a bug, logged with its "
@@ -232,12 +238,18 @@ AHEAD server. The JSON Schema of every message is in [protocol.schema.json](prot
 
 - One WebSocket connection per client: `ws://HOST:8765` by default, `wss://` when the server has a TLS
   certificate (a Quest's browser needs `wss://` for WebXR). The server binds 127.0.0.1 unless configured.
-- Every message is a UTF-8 JSON object in one text frame, with a `type` field naming it.
+- Every message is a UTF-8 JSON object in one text frame, with a `type` field naming it. A binary
+  frame is answered with a `binary_message` error and dropped. `max_message_bytes` counts UTF-8 bytes.
+- Until its `hello` is accepted a connection is *pending*. The server keeps at most
+  `server.max_pending` (64) pending connections in all and `server.max_pending_per_address` (16) from
+  one address; beyond either it answers the WebSocket upgrade with HTTP 503. A pending connection is
+  closed `server.hello_timeout_s` (10 s) after it opened, whatever it sent meanwhile.
 - Per-message compression is off (it costs latency on every frame).
 
 ## Session flow
 
-1. The client connects and sends `hello` within 10 s. Nothing else is accepted before it.
+1. The client connects and sends `hello` within 10 s. Nothing else is accepted before it, and nothing
+   else extends that deadline.
 2. The server answers `welcome` (protocol version, session id, role, window, limits) and `scene`.
 3. A **controller** streams `frame` messages at its tracking rate (30-120 Hz; 60 Hz nominal) and sends
    `event` (grasp, release, slot_entry) and `select` messages as they happen. For every frame the server
@@ -257,7 +269,9 @@ minor versions only add optional fields, and the server's `welcome.protocol` tel
 - SI units: metres, seconds, radians. Quaternions are `[x, y, z, w]` and must be unit length (norms
   within 10% of 1 are renormalised; others are refused).
 - Time `t` is the headset's own monotonic clock in seconds (e.g. Unity's `Time.realtimeSinceStartupAsDouble`).
-  The server never compares it with its own clock, only frame with frame: it must not go backwards.
+  The server never compares it with its own clock, only frame with frame: it must not go backwards,
+  and a frame more than 5 s (`server.max_clock_jump_s`) ahead of the previous one is refused
+  (`timestamp_jump`) until {CLOCK_REBASE_FRAMES} consecutive frames confirm the new clock.
 - Positions and orientations are in the **headset world frame**, Unity's convention: left-handed,
   x right, y up, z forward, metres; the operator stands at the near edge of the table facing +z, the
   table top is y = 0. Head-forward is the head rotation applied to +z.

@@ -80,7 +80,7 @@ class Hello(_ClientMessage):
 
     type: Literal["hello"] = "hello"
     protocol: str = Field(
-        pattern=r"^\d+\.\d+$",
+        pattern=r"^[0-9]{1,9}\.[0-9]{1,9}$",
         description='protocol version "MAJOR.MINOR" the client speaks; the server refuses another major',
         examples=["1.0"],
     )

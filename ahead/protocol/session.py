@@ -17,6 +17,11 @@ from ahead.errors import ProtocolError, SessionError
 from ahead.protocol.codec import AnyClientMessage, decode, error_message, peek_seq
 from ahead.protocol.messages import PROTOCOL_MAJOR, PROTOCOL_MINOR, Error, Event, Frame, Hello, Select
 
+# A headset clock that jumps forward more than ``max_clock_jump_s`` is believed only when this many
+# consecutive frames agree on the new clock (a clock that was really re-set); until then each such frame
+# is refused with ``timestamp_jump`` and the session stays on the old clock.
+CLOCK_REBASE_FRAMES = 5
+
 
 class State(IntEnum):
     AWAITING_HELLO = 0
@@ -78,6 +83,7 @@ class ConnectionRules:
         controller: Callable[[], str | None] = lambda: None,
         observers_free: Callable[[], int] = lambda: 1,
         max_observers: int = 1,
+        max_clock_jump_s: float = 5.0,
     ) -> None:
         self.state = State.AWAITING_HELLO
         self.hello: Hello | None = None
@@ -88,6 +94,9 @@ class ConnectionRules:
         self._slot_ids = slot_ids
         self._last_frame_t = -1.0
         self._last_event_t = -1.0
+        self._max_jump = max_clock_jump_s
+        self._jumped_t = -1.0  # the last refused frame of a forward jump, and how many agree so far
+        self._jumped_n = 0
         self.holding: str | None = None  # the object between grasp and release
         self._collect = collect  # data-collection server: trial_* events are allowed
         self._controller = controller
@@ -118,9 +127,17 @@ class ConnectionRules:
     # ------------------------------------------------------------------ rules
 
     def _check(self, data: str | bytes, now: float) -> AnyClientMessage:
-        if len(data) > self._max_bytes:
+        if isinstance(data, bytes):
             raise ProtocolError(
-                "too_large", f"message of {len(data)} bytes exceeds the limit of {self._max_bytes} bytes"
+                "binary_message",
+                f"a binary WebSocket message ({len(data)} bytes) was dropped; send JSON as a text frame",
+            )
+        # The limit is in UTF-8 bytes; a character is 1-4 of them, so only a long text needs encoding.
+        size = len(data) if len(data) * 4 <= self._max_bytes else len(data.encode("utf-8", "surrogatepass"))
+        if size > self._max_bytes:
+            raise ProtocolError(
+                "too_large",
+                f"message of {size} bytes (UTF-8) exceeds the limit of {self._max_bytes} bytes",
             )
         if not self._bucket.take(now):
             raise ProtocolError(
@@ -138,8 +155,7 @@ class ConnectionRules:
                 "observer_read_only", f"an observer cannot send {message.type} messages", "type"
             )
         if isinstance(message, Frame):
-            self._check_time(message.t, self._last_frame_t, "frame")
-            self._last_frame_t = message.t
+            self._check_frame_time(message.t)
         elif isinstance(message, Event):
             self._check_event(message)
         elif isinstance(message, Select):
@@ -151,7 +167,7 @@ class ConnectionRules:
     def _check_hello(self, hello: Hello) -> None:
         if self.state is not State.AWAITING_HELLO:
             raise ProtocolError("duplicate_hello", "hello was already accepted on this connection", "type")
-        major, minor = (int(p) for p in hello.protocol.split("."))
+        major, minor = _version(hello.protocol)
         if major != PROTOCOL_MAJOR:
             raise SessionError(
                 "unsupported_version",
@@ -182,6 +198,25 @@ class ConnectionRules:
             )
         self.hello = hello
         self.state = State.ACTIVE
+
+    def _check_frame_time(self, t: float) -> None:
+        last = self._last_frame_t
+        self._check_time(t, last, "frame")
+        if last >= 0.0 and t - last > self._max_jump:
+            agrees = self._jumped_n > 0 and 0.0 <= t - self._jumped_t <= self._max_jump
+            self._jumped_n = self._jumped_n + 1 if agrees else 1
+            self._jumped_t = t
+            if self._jumped_n < CLOCK_REBASE_FRAMES:
+                raise ProtocolError(
+                    "timestamp_jump",
+                    f"frame t={t:.6f} jumped forward by {t - last:.3f} s from the previous frame "
+                    f"t={last:.6f} (more than server.max_clock_jump_s = {self._max_jump:g} s); the "
+                    "headset clock must be monotonic and continuous. The frame was dropped; "
+                    f"{CLOCK_REBASE_FRAMES} consecutive frames on the new clock switch the session to it",
+                    "t",
+                )
+        self._jumped_n = 0  # a frame on the session's clock (or the re-based one) ends any jump
+        self._last_frame_t = t
 
     @staticmethod
     def _check_time(t: float, last: float, what: str) -> None:
@@ -236,6 +271,19 @@ class ConnectionRules:
 
 # Errors after which the connection is closed: the client cannot go on without reconnecting.
 _FATAL = frozenset({"unsupported_version", "auth_failed", "controller_busy", "observers_full"})
+
+
+def _version(protocol: str) -> tuple[int, int]:
+    """MAJOR and MINOR of a hello.protocol; an absurd value is a field error, never an exception."""
+    parts = protocol.split(".")
+    if len(parts) != 2 or not all(p.isascii() and p.isdigit() and len(p) <= 9 for p in parts):
+        raise ProtocolError(
+            "invalid_field",
+            f"protocol: {protocol[:20]!r}{'...' if len(protocol) > 20 else ''} is not a version; "
+            'send the version as "MAJOR.MINOR", e.g. "1.0"',
+            "protocol",
+        )
+    return int(parts[0]), int(parts[1])
 
 
 def _safe_seq(data: str | bytes) -> int | None:

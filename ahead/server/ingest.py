@@ -13,6 +13,8 @@ import contextlib
 import logging
 import re
 import time
+from collections.abc import Callable
+from http import HTTPStatus
 from typing import Any
 
 from pydantic import BaseModel
@@ -20,13 +22,14 @@ from websockets.asyncio.server import Server, ServerConnection
 from websockets.asyncio.server import serve as ws_serve
 from websockets.exceptions import ConnectionClosed
 from websockets.http11 import Request, Response
+from websockets.protocol import State as WsState
 
 from ahead.pipeline import StageFailed
 from ahead.pipeline.items import EventIn, FrameIn, SelectIn
 from ahead.protocol.codec import encode
 from ahead.protocol.convert import frame_to_sample
 from ahead.protocol.messages import Error, Event, Frame, Hello, Select
-from ahead.protocol.session import Accepted, ConnectionRules
+from ahead.protocol.session import Accepted, ConnectionRules, Rejected, State
 from ahead.server.host import Host, Session
 from ahead.server.tls import server_context
 from ahead.server.web import StaticSite, forbidden_origin, origin_allowed
@@ -46,6 +49,7 @@ async def serve(service: Host, site: StaticSite | None = None) -> Server:
     cfg = service.settings
     ssl = server_context(cfg.tls_cert, cfg.tls_key) if cfg.tls_cert and cfg.tls_key else None
     site = site or StaticSite()
+    pending = _Pending(cfg.max_pending, cfg.max_pending_per_address)
 
     def process_request(ws: ServerConnection, request: Request) -> Response | None:
         if "websocket" not in request.headers.get("Upgrade", "").lower():
@@ -60,10 +64,18 @@ async def serve(service: Host, site: StaticSite | None = None) -> Server:
             )
             service.count("refused_origins")
             return forbidden_origin(origin)
+        refusal = pending.admit(ws)
+        if refusal is not None:
+            service.count("refused_pending")
+            log.info("refused a WebSocket from %s: %s", _address(ws), refusal)
+            return ws.respond(HTTPStatus.SERVICE_UNAVAILABLE, refusal + "\n")
         return None
 
     async def handler(ws: ServerConnection) -> None:
-        await _Connection(service, ws).run()
+        try:
+            await _Connection(service, ws, admitted=lambda: pending.release(ws)).run()
+        finally:
+            pending.release(ws)
 
     return await ws_serve(
         handler,
@@ -75,6 +87,49 @@ async def serve(service: Host, site: StaticSite | None = None) -> Server:
         compression=None,  # per-message deflate costs latency on every 2 KB frame
         logger=_Redacting(logging.getLogger("websockets.server"), cfg.auth_token),
     )
+
+
+def _address(ws: ServerConnection) -> str:
+    try:
+        return str(ws.remote_address[0])
+    except (AttributeError, IndexError, TypeError):  # not a socket with an address (a test double)
+        return "?"
+
+
+class _Pending:
+    """Connections that have not had a hello accepted yet, capped in all and per remote address.
+
+    A connection is counted from its upgrade request until its hello is accepted or it closes. Beyond
+    either cap the upgrade is answered with HTTP 503 before any WebSocket state exists: cheap, and the
+    headset's own connection gets in again as soon as the silent ones time out (``hello_timeout_s``).
+    """
+
+    def __init__(self, max_total: int, max_per_address: int) -> None:
+        self.max_total = max_total
+        self.max_per_address = max_per_address
+        self._waiting: dict[ServerConnection, str] = {}
+
+    def admit(self, ws: ServerConnection) -> str | None:
+        """Count *ws* as pending and return None, or the reason it is refused."""
+        # An upgrade that failed after this check never reaches the handler: forget closed ones here.
+        for other in [w for w in self._waiting if w.state is WsState.CLOSED]:
+            del self._waiting[other]
+        address = _address(ws)
+        if len(self._waiting) >= self.max_total:
+            return (
+                f"{len(self._waiting)} connections have not sent hello yet (server.max_pending = "
+                f"{self.max_total}); try again after they time out"
+            )
+        if sum(a == address for a in self._waiting.values()) >= self.max_per_address:
+            return (
+                f"{address} has {self.max_per_address} connections that have not sent hello yet "
+                "(server.max_pending_per_address); send hello on those or close them"
+            )
+        self._waiting[ws] = address
+        return None
+
+    def release(self, ws: ServerConnection) -> None:
+        self._waiting.pop(ws, None)
 
 
 class _Redacting(logging.LoggerAdapter[logging.Logger]):
@@ -95,9 +150,12 @@ class _Redacting(logging.LoggerAdapter[logging.Logger]):
 
 
 class _Connection:
-    def __init__(self, service: Host, ws: ServerConnection) -> None:
+    def __init__(
+        self, service: Host, ws: ServerConnection, admitted: Callable[[], None] = lambda: None
+    ) -> None:
         self.service = service
         self.ws = ws
+        self._admitted = admitted  # called once a hello is accepted: no longer a pending connection
         cfg = service.settings
         self.rules = ConnectionRules(
             auth_token=cfg.auth_token,
@@ -110,6 +168,7 @@ class _Connection:
             controller=service.controller_client,
             observers_free=service.observers_free,
             max_observers=cfg.max_observers,
+            max_clock_jump_s=cfg.max_clock_jump_s,
         )
         self.session: Session | None = None
         self.observer = False
@@ -140,37 +199,65 @@ class _Connection:
             await self._fatal(error, close_code=1011)
 
     async def _loop(self) -> None:
-        limit = self.service.settings.hello_timeout_s
-        try:
-            async with asyncio.timeout(limit):
-                first = await self.ws.recv()
-        except TimeoutError:
-            await self._fatal(
-                Error(
-                    code="hello_timeout",
-                    message=f"no hello within {limit:g} s; send hello first",
-                    field="type",
-                    fatal=True,
-                )
-            )
+        if not await self._handshake():
             return
-        if not await self._handle(first):
-            return
+        self._admitted()
         async for data in self.ws:
             if not await self._handle(data):
                 return
+
+    async def _handshake(self) -> bool:
+        """Read until a hello is accepted; False when the connection must close. The deadline covers
+        the whole handshake: what arrives meanwhile (garbage answered with errors, a fragmented
+        message that never ends) does not extend it."""
+        limit = self.service.settings.hello_timeout_s
+        deadline = asyncio.get_running_loop().time() + limit
+        while True:
+            try:
+                async with asyncio.timeout_at(deadline):
+                    data = await self.ws.recv()
+                    received_ns = time.perf_counter_ns()
+                    result = self.rules.receive(data, time.monotonic())
+                    if isinstance(result, Rejected):  # answering garbage is still within the deadline
+                        if not await self._refused(result):
+                            return False
+                        continue
+            except TimeoutError:
+                await self._hello_timeout(limit)
+                return False
+            if self.rules.state is State.ACTIVE:  # accepted: only a hello is, before the hello
+                return await self._accepted(result, received_ns)
+
+    async def _hello_timeout(self, limit: float) -> None:
+        error = Error(
+            code="hello_timeout",
+            message=f"no hello accepted within {limit:g} s of connecting; send hello first",
+            field="type",
+            fatal=True,
+        )
+        try:  # a client that reads nothing must not hold the connection open past the deadline
+            async with asyncio.timeout(2.0):
+                await self._fatal(error)
+        except TimeoutError:
+            self.ws.transport.abort()
 
     async def _handle(self, data: str | bytes) -> bool:
         """Handle one message; False when the connection must close."""
         received_ns = time.perf_counter_ns()
         result = self.rules.receive(data, time.monotonic())
-        if not isinstance(result, Accepted):
-            self._record("/error", result.error)
-            if result.fatal:
-                await self._fatal(result.error)
-                return False
-            await self._send_error(result.error)
-            return True
+        if isinstance(result, Rejected):
+            return await self._refused(result)
+        return await self._accepted(result, received_ns)
+
+    async def _refused(self, result: Rejected) -> bool:
+        self._record("/error", result.error)
+        if result.fatal:
+            await self._fatal(result.error)
+            return False
+        await self._send_error(result.error)
+        return True
+
+    async def _accepted(self, result: Accepted, received_ns: int) -> bool:
         msg = result.message
         if isinstance(msg, Frame):
             self._record("/frame", msg, publish_time_ns=int(msg.t * 1e9))

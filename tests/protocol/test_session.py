@@ -178,3 +178,38 @@ def test_models_round_trip() -> None:
     h = decode(hello(auth_token="abc", handedness="left"))
     assert isinstance(h, Hello) and h.handedness == "left"
     assert decode(h.model_dump_json()) == h
+
+
+def test_absurd_protocol_version_is_a_field_error_not_an_exception() -> None:
+    r = rules()
+    for version in ("1." + "9" * 4301, "9" * 10 + ".0", "١.٠"):  # huge, too many digits, non-ASCII digits
+        result = r.receive(hello(protocol=version), 0.0)
+        assert isinstance(result, Rejected) and not result.fatal
+        assert (result.error.code, result.error.field) == ("invalid_field", "protocol")
+    assert r.state is State.AWAITING_HELLO and isinstance(r.receive(hello(), 0.0), Accepted)
+
+
+def test_binary_messages_are_refused_and_sizes_are_utf8_bytes() -> None:
+    r = rules(max_message_bytes=4096)
+    r.receive(hello(), 0.0)
+    result = r.receive(frame(1.0).encode(), 0.0)
+    assert code(result) == "binary_message" and "text frame" in result.error.message  # type: ignore[union-attr]
+    wide = frame(1.0, seq=1)[:-1] + ', "pad": "' + "€" * 2000 + '"}'  # < 4096 characters, > 4096 bytes
+    assert len(wide) < 4096 < len(wide.encode())
+    assert code(r.receive(wide, 0.0)) == "too_large"
+    assert isinstance(r.receive(frame(1.0), 0.0), Accepted)
+
+
+def test_a_clock_jump_is_refused_without_moving_the_clock_and_a_persistent_one_rebases() -> None:
+    r = rules(max_clock_jump_s=5.0)
+    r.receive(hello(), 0.0)
+    for t in (1.00, 1.02):
+        assert isinstance(r.receive(frame(t), 0.0), Accepted)
+    assert code(r.receive(frame(9_999_999.0), 0.0)) == "timestamp_jump"
+    for t in (1.04, 1.06, 5.0):  # the session's clock carries on; a jump of < 5 s is motion as usual
+        assert isinstance(r.receive(frame(t), 0.0), Accepted)
+    # a clock that really jumped: refused until 5 consecutive frames agree, then the session follows it
+    results = [r.receive(frame(5000.0 + i / 60), 0.0) for i in range(6)]
+    assert [code(x) for x in results[:4]] == ["timestamp_jump"] * 4
+    assert all(isinstance(x, Accepted) for x in results[4:])
+    assert code(r.receive(frame(5.1), 0.0)) == "timestamp_backwards"

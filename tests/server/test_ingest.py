@@ -217,8 +217,8 @@ async def test_rate_limit_drops_the_excess_and_keeps_the_connection(running_serv
         assert error["code"] == "rate_limited"
         # A fixed wait on purpose: the token bucket refills with wall time (6 tokens in 0.3 s at 20 Hz).
         await asyncio.sleep(0.3)
-        await ws.send(json.dumps(frame_json(10.0)))
-        while (await next_of(ws, "intent"))["t"] != 10.0:
+        await ws.send(json.dumps(frame_json(2.0)))  # after the burst's last t (< 5 s: no clock jump)
+        while (await next_of(ws, "intent"))["t"] != 2.0:
             pass
         await ws.close()
 
