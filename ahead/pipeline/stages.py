@@ -135,10 +135,12 @@ class ControlStage:
         """A new session or scene: a fresh controller over the session's state."""
         self.controller = Controller(self.state, self.thresholds, self.steering, self.config)
         self.palm = None
+        self.t = 0.0  # the newest frame's headset time
 
     def prediction(self, p: Prediction) -> list[Transition]:
         if p.palm is not None:
             self.palm = p.palm
+        self.t = max(self.t, p.t)
         return self.controller.on_prediction(p)
 
     def interaction(self, interaction: Interaction) -> list[Transition]:
@@ -149,8 +151,10 @@ class ControlStage:
         return self.controller.on_hold(t, reason)
 
     def end(self) -> list[Transition]:
+        """The session's last hold, at the headset time of its newest frame or transition (0.0 only for
+        a session without any frame: no headset time is known)."""
         last = self.controller.transitions
-        return self.controller.end_session(last[-1].t if last else 0.0)
+        return self.controller.end_session(max(last[-1].t if last else 0.0, self.t))
 
 
 class ArmStage:

@@ -216,6 +216,18 @@ async def test_ending_the_session_holds_the_arm_and_starts_over() -> None:
     assert p.state.session_id is None and p.state.phase is Phase.OBJECT
 
 
+async def test_a_session_that_never_left_idle_ends_with_a_hold_at_its_last_frame() -> None:
+    p, sink, _ = pipeline()
+    await p.start_session("s", mirror=False)
+    msgs = [m for m in trial() if isinstance(m, Frame)][:20]  # under a window: nothing happens
+    await feed(p, msgs)
+    assert not [v for k, v in sink.out if k == "transition"]
+    await p.end_session()
+    hold = sink.out[-1][1]
+    assert hold.state == "hold" and hold.reason == "session ended"
+    assert hold.t == pytest.approx(msgs[-1].t)  # not 0.0
+
+
 class BrokenModel(NearestIntent):
     def predict(self, features: Features, phase: Phase) -> Any:
         raise PluginError("the model file went away")
