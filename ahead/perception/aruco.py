@@ -7,6 +7,7 @@ needs at 0.6-1.2 m; everything else is OpenCV's default.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 from functools import lru_cache
 from typing import Any
@@ -23,6 +24,7 @@ __all__ = [
     "charuco_detector",
     "detect_markers",
     "dictionary",
+    "id_ranges",
     "marker_detector",
 ]
 
@@ -75,3 +77,20 @@ def detect_markers(detector: Any, image: np.ndarray) -> Detections:
     return Detections(
         ids.reshape(-1).astype(np.int64), np.asarray(corners, dtype=np.float64).reshape(-1, 4, 2)
     )
+
+
+def id_ranges(ids: Sequence[int]) -> str:
+    """Marker ids for a message: [1, 2, 3, 7] -> '1-3, 7'; none -> 'none'."""
+    ordered = sorted(set(ids))
+    if not ordered:
+        return "none"
+    out: list[str] = []
+    start = prev = ordered[0]
+    for i in [*ordered[1:], None]:
+        if i is not None and i == prev + 1:
+            prev = i
+            continue
+        out.append(str(start) if start == prev else f"{start}-{prev}")
+        if i is not None:
+            start = prev = i
+    return ", ".join(out)

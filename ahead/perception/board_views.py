@@ -17,7 +17,7 @@ import numpy as np
 
 from ahead.core.geometry import FloatArray
 from ahead.errors import PerceptionError
-from ahead.perception.aruco import charuco_board, charuco_detector
+from ahead.perception.aruco import charuco_board, charuco_detector, id_ranges
 from ahead.perception.intrinsics import Intrinsics
 from ahead.perception.layout import MarkerLayout
 from ahead.perception.transforms import from_rvec_tvec, make_pose, rotation_angle_deg, transform_points
@@ -63,22 +63,6 @@ class Located(NamedTuple):
     image_points: FloatArray
 
 
-def _ranges(ids: Sequence[int]) -> str:
-    ids = sorted(set(ids))
-    if not ids:
-        return "none"
-    out: list[str] = []
-    start = prev = ids[0]
-    for i in [*ids[1:], None]:
-        if i is not None and i == prev + 1:
-            prev = i
-            continue
-        out.append(str(start) if start == prev else f"{start}-{prev}")
-        if i is not None:
-            start = prev = i
-    return ", ".join(out)
-
-
 class BoardLocator:
     """Finds one layout's board in images of one camera (``locate`` says why when it cannot)."""
 
@@ -117,10 +101,10 @@ class BoardLocator:
         if not mine:
             what = (
                 f"the board ({self.layout.dictionary}, {b.squares[0]} x {b.squares[1]} squares, "
-                f"ids {_ranges(b.ids)}) is not in view"
+                f"ids {id_ranges(b.ids)}) is not in view"
             )
             if seen:
-                what += f"; saw marker ids {_ranges(seen)} only: check --markers matches the printed board"
+                what += f"; saw marker ids {id_ranges(seen)} only: check --markers matches the printed board"
             return what
         if n < self.min_corners:
             return (

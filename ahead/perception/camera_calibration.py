@@ -30,7 +30,7 @@ import numpy as np
 
 from ahead.core.geometry import FloatArray
 from ahead.errors import PerceptionError
-from ahead.perception.aruco import charuco_board, charuco_detector
+from ahead.perception.aruco import charuco_board, charuco_detector, id_ranges
 from ahead.perception.intrinsics import Intrinsics
 from ahead.perception.layout import MarkerLayout, load_layout
 
@@ -157,7 +157,7 @@ class CharucoViews:
         )
         if self.foreign_ids:
             seen = sorted(self.foreign_ids)
-            msg += f"; saw marker ids {_ranges(seen)}, but the board's are {_ranges(list(b.ids))}"
+            msg += f"; saw marker ids {id_ranges(seen)}, but the board's are {id_ranges(list(b.ids))}"
         if self.frames_with_board:
             msg += (
                 "; hold the board closer and still, fully in view, "
@@ -172,20 +172,6 @@ def _mean_motion(a: CharucoView, b: CharucoView) -> float | None:
     if common.size < 4:
         return None
     return float(np.linalg.norm(a.corners[ia] - b.corners[ib], axis=1).mean())
-
-
-def _ranges(ids: list[int]) -> str:
-    """[1, 2, 3, 7] -> '1-3, 7'."""
-    out: list[str] = []
-    start = prev = ids[0]
-    for i in [*ids[1:], None]:
-        if i is not None and i == prev + 1:
-            prev = i
-            continue
-        out.append(str(start) if start == prev else f"{start}-{prev}")
-        if i is not None:
-            start = prev = i
-    return ", ".join(out)
 
 
 def calibrate(views: CharucoViews, image_size: tuple[int, int] | None = None) -> Intrinsics:
