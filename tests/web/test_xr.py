@@ -73,7 +73,11 @@ async def test_the_xr_mode_streams_the_hand_and_the_interaction(
     box = next(o for o in scene.objects if o.id == "red_box")
     slot = next(s for s in scene.slots if s.id == "slot_3")
     async with (
-        running_service(robot={"type": "sim", "clock": "headset"}) as service,
+        # the emulated headset draws on the CPU at ~10-15 fps here (worse under load): gaps up to 0.3 s
+        # still make windows and do not hold the arm, so the test is about the client, not the machine
+        running_service(
+            robot={"type": "sim", "clock": "headset"}, window__max_gap_s=0.3, controller__hold_after_s=0.5
+        ) as service,
         async_playwright() as p,
     ):
         browser = await p.chromium.launch(executable_path=str(CHROMIUM), args=ARGS)

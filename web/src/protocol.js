@@ -1,5 +1,6 @@
 // A small observer client of the AHEAD protocol (docs/protocol.md): same-origin WebSocket, hello,
 // dispatch by message type, reconnect with back-off after a dropped socket.
+import { Emitter } from './emitter.js';
 export const VERSION = '0.1.0';
 export const PROTOCOL = '1.3';
 const TYPES = ['welcome', 'scene', 'intent', 'controller', 'robot', 'cue', 'error'];
@@ -19,8 +20,9 @@ export function defaultUrl(loc) {
   return `${loc.protocol === 'https:' ? 'wss' : 'ws'}://${loc.host}/`;
 }
 
-export class AheadClient {
+export class AheadClient extends Emitter {
   constructor({ url, token = null, role = 'observer', trackingHz = 60, handedness = 'right', minDelay = 500, maxDelay = 10000 } = {}) {
+    super('ahead');
     this.url = url;
     this.token = token;
     this.role = role;
@@ -29,7 +31,6 @@ export class AheadClient {
     this.minDelay = minDelay;
     this.maxDelay = maxDelay;
     this.delay = minDelay;
-    this.handlers = new Map();
     this.ws = null;
     this.state = 'idle'; // idle | connecting | open | session | closed | stopped
     this.stopped = false;
@@ -38,22 +39,7 @@ export class AheadClient {
     this._timer = null;
   }
 
-  /** on('welcome' | 'scene' | ... | 'state', fn): handlers get the parsed message (or the state). */
-  on(type, fn) {
-    if (!this.handlers.has(type)) this.handlers.set(type, []);
-    this.handlers.get(type).push(fn);
-    return this;
-  }
 
-  _emit(type, arg) {
-    for (const fn of this.handlers.get(type) || []) {
-      try {
-        fn(arg);
-      } catch (err) {
-        console.error(`ahead: ${type} handler failed`, err);
-      }
-    }
-  }
 
   _setState(state) {
     this.state = state;

@@ -7,6 +7,7 @@
 // the latest robot, intent and frame, so seeking across a long session is fast; seeking backwards
 // first rewinds the page (the `rewind` option, see rewind() below) and replays from the start that way.
 // Counters such as intents.count therefore count from the last backwards seek, decimated across seeks.
+import { Emitter } from './emitter.js';
 import { resetState } from './bind.js';
 
 export const SPEEDS = [0.25, 0.5, 1, 2, 4];
@@ -28,14 +29,14 @@ export function upperBound(messages, t) {
   return lo;
 }
 
-export class Replay {
+export class Replay extends Emitter {
   constructor(url, { rewind = () => {}, fetch = (u) => globalThis.fetch(u), now = () => performance.now(), schedule = (fn) => requestAnimationFrame(fn) } = {}) {
+    super('ahead replay');
     this.url = url;
     this.rewind = rewind;
     this.fetch = fetch;
     this.now = now;
     this.schedule = schedule;
-    this.handlers = new Map();
     this.timeline = null;
     this.messages = [];
     this.index = 0; // messages[0, index) have been emitted
@@ -49,21 +50,7 @@ export class Replay {
     this._ticking = false;
   }
 
-  on(type, fn) {
-    if (!this.handlers.has(type)) this.handlers.set(type, []);
-    this.handlers.get(type).push(fn);
-    return this;
-  }
 
-  _emit(type, arg) {
-    for (const fn of this.handlers.get(type) || []) {
-      try {
-        fn(arg);
-      } catch (err) {
-        console.error(`ahead replay: ${type} handler failed`, err);
-      }
-    }
-  }
 
   _setState(state) {
     this.state = state;
