@@ -36,21 +36,13 @@ import numpy as np
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
+from _machine import cpu_model  # noqa: E402
+
 from ahead.scene_io import load_scene  # noqa: E402
 from ahead.synth.scripted import scripted_trials  # noqa: E402
 
 SCENE = ROOT / "configs" / "scenes" / "tabletop.yaml"
 TARGETS = ("object", "slot")
-
-
-def cpu_model() -> str:
-    try:
-        for line in Path("/proc/cpuinfo").read_text().splitlines():
-            if line.startswith("model name"):
-                return line.split(":", 1)[1].strip()
-    except OSError:
-        pass
-    return platform.processor() or "unknown"
 
 
 def models_from(args: argparse.Namespace, tmp: Path) -> tuple[dict[str, Path], str]:

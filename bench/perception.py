@@ -40,6 +40,7 @@ sys.path.insert(0, str(ROOT))
 os.environ.setdefault("MUJOCO_GL", "egl")  # before mujoco is imported (ahead.perception.render)
 
 import cv2  # noqa: E402
+from _machine import cpu_model  # noqa: E402
 
 from ahead.config import load_config  # noqa: E402
 from ahead.core.scene import Scene  # noqa: E402
@@ -62,16 +63,6 @@ EXTRA = (
 )
 # Camera poses: (distance m, azimuth deg about the base z from +x, elevation deg).
 CAMERAS = ((0.9, 180.0, 50.0), (0.95, 205.0, 55.0), (1.0, 0.0, 45.0), (0.9, 330.0, 60.0), (0.95, 150.0, 50.0))
-
-
-def cpu_model() -> str:
-    try:
-        for line in Path("/proc/cpuinfo").read_text().splitlines():
-            if line.startswith("model name"):
-                return line.split(":", 1)[1].strip()
-    except OSError:
-        pass
-    return platform.processor() or "unknown"
 
 
 def ten_objects() -> tuple[MarkerLayout, dict[str, np.ndarray], np.ndarray]:

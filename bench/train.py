@@ -46,20 +46,12 @@ from torch import Tensor, nn
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
+from _machine import cpu_model  # noqa: E402
+
 from ahead.model.layers import GATv2, GATv2Reference, hand_edges  # noqa: E402
 from ahead.model.net import IntentNet, ModelArgs, build  # noqa: E402
 
 BATCH, MICRO = 100, 25
-
-
-def cpu_model() -> str:
-    try:
-        for line in Path("/proc/cpuinfo").read_text().splitlines():
-            if line.startswith("model name"):
-                return line.split(":", 1)[1].strip()
-    except OSError:
-        pass
-    return platform.processor() or "unknown"
 
 
 def with_reference_layers(net: IntentNet) -> IntentNet:
