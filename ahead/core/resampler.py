@@ -9,6 +9,12 @@ the window is the last ``T`` raw frames unchanged (query times that coincide wit
 Hand data comes only from samples whose hand is tracked, so a run of untracked frames is a gap in the hand
 data; gaps up to ``max_gap_s`` are interpolated over, longer ones make the window :class:`Hold` until they
 leave it. Head data comes from every sample: the head is tracked even when the hand is not.
+
+The buffers are bounded in samples whatever the timestamps say: a sample closer than ``dt / 4`` to the
+sample before the newest replaces the newest instead of adding to it, so at most ``8 T + 2`` samples
+span a window (headsets report at 120 Hz at most, ``dt / 4`` is 240 Hz at the defaults, so real streams
+are never touched). Without it a client whose clock advances a microsecond per frame filled the window
+with 500,000 frames and each frame's work grew with them.
 """
 
 from __future__ import annotations
@@ -37,6 +43,8 @@ _FWD: Final = slice(7, 10)
 _HEAD_WIDTH: Final = 10
 # Weight matrices kept for reuse, one per number of live samples (which jitter moves by one or two).
 _MAX_CACHED_WEIGHTS: Final = 8
+# Denser input than dt / _DECIMATE is decimated (see the module docstring).
+_DECIMATE: Final = 4
 # A head orientation as the resampler stores it: unit quaternion x, y, z, w, then the forward ray.
 _Orientation = tuple[float, float, float, float, float, float, float]
 # A weight matrix, a flat view of it for plain float stores (memoryview: no numpy call), and as many zeros.
@@ -140,6 +148,11 @@ class _Track:
             del lst[:start]
         self.start = 0
 
+    def replaces(self, t: float, min_spacing: float) -> bool:
+        """Whether a sample at ``t`` overwrites the newest one: it is closer than ``min_spacing`` to the one
+        before. Samples two apart are then always ``min_spacing`` apart, which bounds the buffer."""
+        return len(self) >= 2 and t - self.times[-2] < min_spacing
+
     def trim(self, t_keep: float) -> None:
         """Drop the samples before the last one at or before ``t_keep``: no window will need them again."""
         times = self.times
@@ -219,6 +232,7 @@ class Resampler:
         self.max_gap_s: Final = float(max_gap_s)
         self.dt: Final = self.seconds / frames
         self.span: Final = (frames - 1) * self.dt  # time from the first to the last frame of a window
+        self.min_spacing: Final = self.dt / _DECIMATE
         self._offsets: FloatArray = np.arange(frames - 1, -1, -1, dtype=np.float64) * self.dt  # (T-1-k) dt
         self._offset_list: list[float] = self._offsets.tolist()
         # Room for a window at 240 Hz before the buffers first grow; they grow on their own if needed.
@@ -232,6 +246,7 @@ class Resampler:
         self._window: Window | None = None
         self._newest_t = -math.inf
         self._prev: _Orientation | None = None  # the last stored orientation
+        self._before: _Orientation | None = None  # ... and the one before it
         # The head's weight matrix, (3 T, live samples), by number of live samples: reused, not reallocated.
         self._weights: dict[int, _Weights] = {}
         self._gap_end = -math.inf  # end time and length of the latest too-long hand gap
@@ -243,7 +258,7 @@ class Resampler:
         self._hand.clear()
         self._last = self._window = None
         self._newest_t = -math.inf
-        self._prev = None
+        self._prev = self._before = None
         self._gap_end = -math.inf
         self._gap_len = 0.0
 
@@ -251,6 +266,11 @@ class Resampler:
     def last(self) -> Window | Hold | None:
         """What the latest push returned (no recomputation, no copy)."""
         return self._last
+
+    @property
+    def buffered(self) -> int:
+        """Samples held for the next window (at most ``8 T + 2`` or so, however dense the input)."""
+        return len(self._head)
 
     @property
     def window(self) -> Window | None:
@@ -269,7 +289,10 @@ class Resampler:
         head_position = np.asarray(sample.head_position, dtype=np.float64)
         if head_position.shape != (3,):
             raise ValueError(f"head_position must be (3,), got {head_position.shape}")
-        x, y, z, w, fx, fy, fz = orientation = self._orientation(sample.head_rotation)
+        head = self._head
+        replace = head.replaces(t, self.min_spacing)  # too dense: this sample takes the newest one's place
+        reference = self._before if replace else self._prev
+        x, y, z, w, fx, fy, fz = orientation = self._orientation(sample.head_rotation, reference)
         joints = None
         if sample.hand_tracked:
             joints = np.asarray(sample.joints, dtype=np.float64)
@@ -280,7 +303,9 @@ class Resampler:
         self._newest_t = t
         eps = max(_EPS_S, 16.0 * math.ulp(t))
         t_keep = t - self.span + eps  # the window's first frame time, plus the snapping tolerance
-        px, py, pz, pw, gx, gy, gz = self._prev if self._prev is not None else orientation
+        px, py, pz, pw, gx, gy, gz = reference if reference is not None else orientation
+        if not replace:
+            self._before = self._prev
         self._prev = orientation
         arc_q = _arc(
             (px - x) * (px - x) + (py - y) * (py - y) + (pz - z) * (pz - z) + (pw - w) * (pw - w),
@@ -290,8 +315,11 @@ class Resampler:
             (gx - fx) * (gx - fx) + (gy - fy) * (gy - fy) + (gz - fz) * (gz - fz),
             (gx + fx) * (gx + fx) + (gy + fy) * (gy + fy) + (gz + fz) * (gz + fz),
         )
-        head = self._head
-        if len(head.times) == head.cap:
+        if replace:
+            head.times.pop()
+            for lst in head.lists:
+                lst.pop()
+        elif len(head.times) == head.cap:
             head.make_room()
         hx, hy, hz = head_position.tolist()
         row = head.flat
@@ -319,7 +347,9 @@ class Resampler:
                 gap = t - hand.times[-1]
                 if gap > self.max_gap_s + eps:
                     self._gap_end, self._gap_len = t, gap
-            if len(hand.times) == hand.cap:
+            if hand.replaces(t, self.min_spacing):
+                hand.times.pop()
+            elif len(hand.times) == hand.cap:
                 hand.make_room()
             hand.data[len(hand.times)] = joints
             hand.times.append(t)
@@ -330,13 +360,14 @@ class Resampler:
         self._window = result if isinstance(result, Window) else None
         return result
 
-    def _orientation(self, rotation: FloatArray) -> _Orientation:
+    def _orientation(self, rotation: FloatArray, reference: _Orientation | None) -> _Orientation:
         """Unit quaternion x, y, z, w, on the previous sample's side, and its forward ray
         ``rotate(q, FORWARD)``.
 
         q and -q are one rotation; keeping each on the previous one's side makes neighbours at most
         90 degrees apart in 4-D, so plain SLERP between them is slerp_quat's short way round, and the
-        window's quaternions have no sign flips. Scalar maths: numpy costs more than it saves on 4 numbers.
+        window's quaternions have no sign flips. ``reference`` is the previous stored orientation.
+        Scalar maths: numpy costs more than it saves on 4 numbers.
         """
         r = np.asarray(rotation, dtype=np.float64)
         if r.shape != (4,):
@@ -346,8 +377,8 @@ class Resampler:
         if not (n > 0 and math.isfinite(n)):
             raise ValueError(f"head_rotation must be a nonzero finite quaternion, got {rotation!r}")
         x, y, z, w = x / n, y / n, z / n, w / n
-        if self._prev is not None:
-            px, py, pz, pw = self._prev[:4]
+        if reference is not None:
+            px, py, pz, pw = reference[:4]
             if x * px + y * py + z * pz + w * pw < 0:
                 x, y, z, w = -x, -y, -z, -w
         # FORWARD is +z, so rotate(q, FORWARD) is the third column of quat_to_matrix(q).
@@ -442,11 +473,11 @@ class Resampler:
         out = m.dot(head.data[start:stop])  # (3 T, _HEAD_WIDTH): the three blocks of rows
         hand = self._hand
         hs = hand.start
-        if len(hand) == n and hand.times[hs] == times[start]:
+        if len(hand) == n and hand.times[hs] == times[start] and hand.times[hs:] == times[start:]:
             lerp = m[:frames]
         else:
-            # Some buffered samples are untracked: the hand has its own neighbours. (When the counts and
-            # first times agree the two time lists are identical, since hand times are a subset.)
+            # Some buffered samples are untracked (or decimated differently): the hand has its own
+            # neighbours.
             lerp = _lerp_matrix(hand.times, hs, t, self._offset_list, eps)
         joints = lerp.dot(hand.rows[hs : len(hand.times)]).reshape(frames, *_JOINTS_SHAPE)
         return Window(

@@ -271,11 +271,53 @@ def test_property_linear_motion_is_exact_for_any_rate_and_jitter(
     same_rotation(w.head_rotation, head_rot(w.times), atol=1e-10)
 
 
-def test_high_rate_input_grows_the_buffer_and_stays_exact() -> None:
+BOUND = 8 * T + 2  # samples two apart are at least dt / 4 apart: at most 8 per dt, and the ends
+
+
+def test_high_rate_input_is_decimated_and_stays_exact() -> None:
     r = Resampler()
     ws = windows(r, [sample(1.0 + k / 1000) for k in range(3000)])
     assert len(ws) == 3000 - 484  # from the first push whose window reaches back to t = 1.0 (k = 484)
-    np.testing.assert_allclose(ws[-1].joints, joints_linear(ws[-1].times), atol=1e-9)
+    assert r.buffered <= BOUND  # 1000 Hz would keep 484 samples whole
+    for w in ws[::50]:
+        assert_uniform(w, w.t_end)
+        np.testing.assert_allclose(w.joints, joints_linear(w.times), atol=1e-9)
+        np.testing.assert_allclose(w.head_position, head_pos(w.times), atol=1e-9)
+        same_rotation(w.head_rotation, head_rot(w.times), atol=1e-12)
+
+
+def test_a_clock_that_barely_advances_keeps_the_buffer_bounded() -> None:
+    """A microsecond per frame: 0.5 s of headset time is 500,000 frames, none of which may pile up."""
+    r = Resampler()
+    for k in range(40_000):
+        r.push(sample(5.0 + k * 1e-6))
+        assert r.buffered <= 2 + 2 * (k * 1e-6) / r.min_spacing  # two per dt / 4 of headset time
+    res = r.last
+    assert isinstance(res, Hold) and res.reason is HoldReason.WARMING_UP
+    assert res.t == 5.0 + 39_999 * 1e-6  # the newest sample is always the one kept
+    assert r.buffered <= 22  # 40 ms of headset time, where 40,000 frames were kept whole before
+
+
+@pytest.mark.parametrize("hz", [500, 2000])
+def test_dense_input_with_untracked_frames_stays_exact(hz: int) -> None:
+    """Head and hand are decimated apart (untracked frames are head-only): each keeps its own times."""
+    r = Resampler()
+    times = [2.0 + k / hz for k in range(int(1.5 * hz))]
+    ws = windows(r, [sample(t, tracked=k % 3 != 1) for k, t in enumerate(times)])
+    assert ws and r.buffered <= BOUND
+    for w in ws[:: max(1, len(ws) // 20)]:
+        np.testing.assert_allclose(w.joints, joints_linear(w.times), atol=1e-9)
+        np.testing.assert_allclose(w.head_position, head_pos(w.times), atol=1e-9)
+
+
+@pytest.mark.parametrize("hz", [60, 90, 120, 200])
+def test_real_headset_rates_are_never_decimated(hz: int) -> None:
+    times = stream_times(hz, 2.0, seed=hz, jitter=0.4, drop=0.1)
+    r = Resampler()
+    windows(r, [sample(t) for t in times])
+    live = [t for t in times if t >= times[-1] - SPAN - 1e-9]
+    # Every sample of the window's span is kept, and the one just before it (the first frame's neighbour).
+    assert r.buffered in (len(live), len(live) + 1)
 
 
 def test_long_run_keeps_results_exact_after_the_buffer_wraps() -> None:
