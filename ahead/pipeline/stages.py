@@ -12,7 +12,6 @@ from __future__ import annotations
 
 import math
 import time
-from collections import deque
 
 import numpy as np
 
@@ -25,6 +24,7 @@ from ahead.core.resampler import Hold, Resampler, Sample, Window
 from ahead.core.transform import Features, HeadCentric
 from ahead.motion.arm import ArmState
 from ahead.motion.goals import Goal, HoldGoal
+from ahead.pipeline.recent import Recent
 from ahead.pipeline.state import SessionState
 from ahead.plugins import IntentModel, Interface, RobotPlugin
 from ahead.protocol.messages import Event, Select
@@ -169,7 +169,7 @@ class ArmStage:
     def __init__(self, robot: RobotPlugin, state_hz: float) -> None:
         self.robot = robot
         self.period = 1.0 / state_hz
-        self.latencies_ns: deque[int] = deque(maxlen=100_000)
+        self.latencies_ns = Recent(100_000)
         self._next_state = 0.0
         self._last_frame: tuple[float, float] | None = None  # (headset t, perf_counter at arrival)
 

@@ -13,7 +13,6 @@ import gc
 import logging
 import time
 import uuid
-from collections import deque
 from datetime import UTC, datetime
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
@@ -31,6 +30,7 @@ from ahead.core.scene import Scene
 from ahead.motion.arm import ArmState
 from ahead.pipeline import Collect, Pipeline, SessionState
 from ahead.pipeline.items import EventIn, FrameIn, SelectIn
+from ahead.pipeline.recent import Recent
 from ahead.pipeline.stages import ArmStage, ControlStage, IntentStage, ResampleStage, TransformStage
 from ahead.plugins import CAMERA, INTENT, INTERFACE, ROBOT, IntentModel, Interface, RobotPlugin
 from ahead.protocol.convert import scene_to_msg
@@ -110,7 +110,7 @@ class Service:
         self._last_frame: tuple[float, float] | None = None
         self._stalled = False
         # Frame-to-output latencies (ns) of the most recent intents, for benchmarks and `inspect`.
-        self.latencies_ns: deque[int] = deque(maxlen=100_000)
+        self.latencies_ns = Recent(100_000)
         self.counters = {"frames": 0, "intents": 0, "errors_sent": 0, "sessions": 0, "failed_sessions": 0}
 
     def _perception(self) -> Perception:
