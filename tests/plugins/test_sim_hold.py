@@ -49,3 +49,32 @@ async def test_a_hold_mid_move_stops_the_arm_within_3_cm_and_0_15_s(abort: bool)
         assert robot.state().status == "hold"
     finally:
         await robot.stop()
+
+
+async def test_a_starved_wall_clock_simulator_slips_instead_of_stalling_the_service() -> None:
+    """The event loop blocked for 0.6 s (a busy machine): the simulator must not then run 0.6 s of
+    physics in one go (it did, and each catch-up took longer than the last, up to 7 s stalls), but at
+    most ``max_catch_up_s``, letting simulated time slip."""
+    import asyncio
+    import time
+
+    robot = SimRobot(SimConfig(clock="wall"))
+    await robot.start(RobotScene.build(Scene(), load_config(None, {}).calibration.build()))
+    try:
+        world = robot.sim
+        while world.time < 0.05:  # running
+            await asyncio.sleep(0.01)
+        before = float(world.time)
+        time.sleep(0.6)  # the whole process busy elsewhere: no task runs
+        for _ in range(100):  # until the simulator's task has had its turn (no other task runs)
+            if robot.slipped_s:
+                break
+            await asyncio.sleep(0)
+        ran = float(world.time) - before
+        assert ran <= robot.cfg.max_catch_up_s + 3 * robot.dt, f"{ran:.3f} s simulated in one go"
+        assert robot.slipped_s > 0.5
+        t0 = float(world.time)
+        await asyncio.sleep(0.2)
+        assert 0.1 < float(world.time) - t0 < 0.3  # and real time again afterwards
+    finally:
+        await robot.stop()

@@ -17,8 +17,8 @@ from __future__ import annotations
 import asyncio
 import contextlib
 import logging
+import math
 import time
-from collections import deque
 from pathlib import Path
 from typing import TYPE_CHECKING, Literal
 
@@ -32,6 +32,7 @@ from ahead.motion.arm import ArmMotion, ArmState, joints
 from ahead.motion.executor import GripperState, MotionConfig
 from ahead.motion.goals import Goal
 from ahead.motion.kinematics import UR10eKinematics
+from ahead.pipeline.recent import Recent
 from ahead.plugins import PluginConfig, RobotPlugin
 
 if TYPE_CHECKING:
@@ -52,6 +53,13 @@ class SimConfig(PluginConfig):
     video: Path | None = Field(default=None, description="write an MP4 of the session here (needs EGL)")
     video_fps: float = Field(default=30.0, gt=0, le=60)
     video_size: tuple[int, int] = (640, 480)
+    max_catch_up_s: float = Field(
+        default=0.02,
+        gt=0,
+        le=1.0,
+        description="wall clock: the most simulated time run in one go when the simulator fell behind; "
+        "beyond it simulated time slips (runs slower than the wall) instead of stalling the service",
+    )
 
 
 class SimRobot(RobotPlugin):
@@ -70,8 +78,9 @@ class SimRobot(RobotPlugin):
         self._next_video = 0.0
         self._video: Mp4Writer | None = None
         # Wall clock: how late each control period started, seconds (bench/controller.py reads it).
-        self.lateness_s: deque[float] = deque(maxlen=100_000)
+        self.lateness_s = Recent(100_000, np.float64)
         self.ticks = 0
+        self.slipped_s = 0.0  # wall-clock time the simulation gave up to keep the service responsive
 
     # ------------------------------------------------------------------ lifecycle
 
@@ -145,12 +154,33 @@ class SimRobot(RobotPlugin):
     # ------------------------------------------------------------------ simulation
 
     async def _run_wall(self) -> None:
+        """Real time, in slices of at most ``max_catch_up_s``: with the CPU short (another process, a
+        slow machine) catching up every missed period at once blocked the event loop for longer each
+        time, up to 7 s, and frames, intents and the staleness watchdog stalled with it (bench/soak.py).
+        Beyond one slice behind, simulated time slips: the arm moves slower than the wall, never jumps."""
         start = time.perf_counter()
         sim_start = float(self.sim.time)
         due = start
+        last_warning = -math.inf
         while True:
             now = time.perf_counter()
             self.lateness_s.append(now - due)  # how late this period began (the loop's jitter)
+            behind = sim_start + (now - start) - float(self.sim.time)
+            if behind > self.cfg.max_catch_up_s:
+                slip = behind - self.cfg.max_catch_up_s
+                start += slip
+                self.slipped_s += slip
+                if self._t_offset is not None:  # headset time runs on: keep the log in headset time
+                    self._t_offset += slip
+                    self.motion.time_offset = self._t_offset
+                if now - last_warning > 10.0:
+                    last_warning = now
+                    log.warning(
+                        "simulator %.0f ms behind the wall clock: simulated time slipped (%.2f s so far); "
+                        "the machine is too busy for real time",
+                        1e3 * behind,
+                        self.slipped_s,
+                    )
             self._advance_to(sim_start + (now - start))
             due = start + (float(self.sim.time) - sim_start) + self.dt
             await asyncio.sleep(max(0.0, due - time.perf_counter()))
