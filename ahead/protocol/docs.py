@@ -62,7 +62,8 @@ ERROR_CODES: dict[str, str] = {
     "timestamp_backwards": "a `frame` (or `event`/`select`) is older than the previous one of its kind",
     "timestamp_jump": "a `frame`'s `t` is more than `server.max_clock_jump_s` (5 s) ahead of the previous "
     "frame; it is dropped and the session stays on its clock, unless "
-    f"{CLOCK_REBASE_FRAMES} consecutive frames agree on the new clock (then the session follows it)",
+    f"{CLOCK_REBASE_FRAMES} consecutive frames agree on the new clock (then the session follows it). "
+    "An `event` or `select` that far ahead of the newest frame is dropped the same way",
     "unknown_object": "an `object_id` or `id` that the scene does not contain",
     "unknown_slot": "a `slot_id` or `id` that the scene does not contain",
     "internal_error": "**fatal** - a server stage failed on this session (a bug, logged with its "
@@ -244,6 +245,9 @@ AHEAD server. The JSON Schema of every message is in [protocol.schema.json](prot
   `server.max_pending` (64) pending connections in all and `server.max_pending_per_address` (16) from
   one address; beyond either it answers the WebSocket upgrade with HTTP 503. A pending connection is
   closed `server.hello_timeout_s` (10 s) after it opened, whatever it sent meanwhile.
+- A pending connection or an observer that sends something refused waits before its next message is
+  read: 0.05 s after the first refusal, doubling up to 1 s. The controller's messages are never
+  delayed: a flood on other connections does not slow its frames.
 - Per-message compression is off (it costs latency on every frame).
 
 ## Session flow
@@ -271,7 +275,8 @@ minor versions only add optional fields, and the server's `welcome.protocol` tel
 - Time `t` is the headset's own monotonic clock in seconds (e.g. Unity's `Time.realtimeSinceStartupAsDouble`).
   The server never compares it with its own clock, only frame with frame: it must not go backwards,
   and a frame more than 5 s (`server.max_clock_jump_s`) ahead of the previous one is refused
-  (`timestamp_jump`) until {CLOCK_REBASE_FRAMES} consecutive frames confirm the new clock.
+  (`timestamp_jump`) until {CLOCK_REBASE_FRAMES} consecutive frames confirm the new clock. Events and
+  selects are stamped on the same clock: one more than 5 s ahead of the newest frame is refused too.
 - Positions and orientations are in the **headset world frame**, Unity's convention: left-handed,
   x right, y up, z forward, metres; the operator stands at the near edge of the table facing +z, the
   table top is y = 0. Head-forward is the head rotation applied to +z.

@@ -159,7 +159,7 @@ class ConnectionRules:
         elif isinstance(message, Event):
             self._check_event(message)
         elif isinstance(message, Select):
-            self._check_time(message.t, self._last_event_t, "select")
+            self._check_event_time(message.t, "select")
             self._check_id(message.target, message.id, "id")
             self._last_event_t = message.t
         return message
@@ -218,6 +218,21 @@ class ConnectionRules:
         self._jumped_n = 0  # a frame on the session's clock (or the re-based one) ends any jump
         self._last_frame_t = t
 
+    def _check_event_time(self, t: float, what: str) -> None:
+        """Events and selects are stamped on the frames' clock: one far ahead of the newest frame (or
+        of the previous event, before any frame) is a bad clock value, refused without moving the
+        session's event clock, so that one bad value cannot make every later event go backwards."""
+        self._check_time(t, self._last_event_t, what)
+        reference = max(self._last_frame_t, self._last_event_t)
+        if reference >= 0.0 and t - reference > self._max_jump:
+            raise ProtocolError(
+                "timestamp_jump",
+                f"{what} t={t:.6f} is {t - reference:.3f} s ahead of the session's clock (newest "
+                f"frame or event t={reference:.6f}; server.max_clock_jump_s = {self._max_jump:g} s); "
+                f"stamp {what}s with the frames' headset clock. The {what} was dropped",
+                "t",
+            )
+
     @staticmethod
     def _check_time(t: float, last: float, what: str) -> None:
         if t < last:
@@ -238,7 +253,7 @@ class ConnectionRules:
             )
 
     def _check_event(self, event: Event) -> None:
-        self._check_time(event.t, self._last_event_t, "event")
+        self._check_event_time(event.t, "event")
         if event.kind.startswith("trial_"):
             if not self._collect:
                 raise ProtocolError(

@@ -42,6 +42,14 @@ HARD_LIMIT_FACTOR = 4
 
 _TOKEN_FIELD = re.compile(r'("auth_token"\s*:\s*")[^"]*')
 
+# A connection that is not the controller (no hello yet, or an observer) waits this long after each
+# refused message before the next is read, doubling up to the cap: a client that made one mistake
+# hardly notices, a flood is read at about one message a second. While it waits, websockets stops
+# reading its socket once 16 messages are queued, so the flood backs up in the kernel and the sender,
+# and the event loop serves the controller's frames (bench/flood.py).
+STRIKE_DELAY_S = 0.05
+MAX_STRIKE_DELAY_S = 1.0
+
 
 async def serve(service: Host, site: StaticSite | None = None) -> Server:
     """Listen: WebSocket upgrades go to a ``_Connection``, other requests get the browser client's files
@@ -172,6 +180,7 @@ class _Connection:
         )
         self.session: Session | None = None
         self.observer = False
+        self._strikes = 0  # refused messages from a connection that is not the controller
 
     async def run(self) -> None:
         try:
@@ -221,6 +230,7 @@ class _Connection:
                     if isinstance(result, Rejected):  # answering garbage is still within the deadline
                         if not await self._refused(result):
                             return False
+                        await self._strike()
                         continue
             except TimeoutError:
                 await self._hello_timeout(limit)
@@ -235,8 +245,10 @@ class _Connection:
             field="type",
             fatal=True,
         )
-        try:  # a client that reads nothing must not hold the connection open past the deadline
-            async with asyncio.timeout(2.0):
+        # A client that reads nothing (or whose flood filled our queue, so its closing reply is never read)
+        # must not hold the connection open past the deadline: the close frame is sent, then it is cut.
+        try:
+            async with asyncio.timeout(0.5):
                 await self._fatal(error)
         except TimeoutError:
             self.ws.transport.abort()
@@ -246,8 +258,19 @@ class _Connection:
         received_ns = time.perf_counter_ns()
         result = self.rules.receive(data, time.monotonic())
         if isinstance(result, Rejected):
-            return await self._refused(result)
+            if not await self._refused(result):
+                return False
+            if self.session is None:  # an observer writing: slowed down like garbage before hello
+                await self._strike()
+            return True
         return await self._accepted(result, received_ns)
+
+    async def _strike(self) -> None:
+        """Slow down a connection that keeps sending what is refused (not the controller's: its frames
+        are never delayed)."""
+        self._strikes += 1
+        self.service.count("strikes")
+        await asyncio.sleep(min(STRIKE_DELAY_S * 2 ** (self._strikes - 1), MAX_STRIKE_DELAY_S))
 
     async def _refused(self, result: Rejected) -> bool:
         self._record("/error", result.error)

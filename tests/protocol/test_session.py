@@ -213,3 +213,17 @@ def test_a_clock_jump_is_refused_without_moving_the_clock_and_a_persistent_one_r
     assert [code(x) for x in results[:4]] == ["timestamp_jump"] * 4
     assert all(isinstance(x, Accepted) for x in results[4:])
     assert code(r.receive(frame(5.1), 0.0)) == "timestamp_backwards"
+
+
+def test_one_event_or_select_from_a_jumped_clock_is_refused_and_later_ones_are_served() -> None:
+    r = rules(max_clock_jump_s=5.0)
+    r.receive(hello(), 0.0)
+    assert isinstance(r.receive(frame(1.0), 0.0), Accepted)
+    assert code(r.receive(event(1e7, "grasp", object_id="a"), 0.0)) == "timestamp_jump"
+    select = json.dumps({"type": "select", "t": 1e7, "target": "object", "id": "a"})
+    assert code(r.receive(select, 0.0)) == "timestamp_jump"
+    # the event clock did not move: the next real event (and select) on the frames' clock are accepted
+    assert isinstance(r.receive(event(1.01, "grasp", object_id="a"), 0.0), Accepted)
+    select = json.dumps({"type": "select", "t": 1.02, "target": "slot", "id": "s1"})
+    assert isinstance(r.receive(select, 0.0), Accepted)
+    assert isinstance(r.receive(event(4.5, "release", object_id="a"), 0.0), Accepted)  # < 5 s: fine

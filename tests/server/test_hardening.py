@@ -4,6 +4,7 @@ frames, byte counting and headset clock jumps. Real sockets on 127.0.0.1 and the
 from __future__ import annotations
 
 import asyncio
+import contextlib
 import json
 import time
 from collections.abc import AsyncIterator
@@ -63,8 +64,41 @@ async def test_errors_meanwhile_still_count_toward_the_hello_deadline(running_se
                     await ws.send(json.dumps(frame_json(1.0)))
                     codes.append(json.loads(await ws.recv())["code"])
                     await asyncio.sleep(0.02)
-        assert len(codes) > 3 and set(codes) <= {"hello_required", "hello_timeout"}
+        assert len(codes) >= 3 and set(codes) <= {"hello_required", "hello_timeout"}
         assert time.monotonic() - start < 0.4 + 1.0
+
+
+async def test_a_garbage_flood_before_hello_is_read_slowly_and_the_controller_is_not(
+    running_service: Any,
+) -> None:
+    """A connection that keeps sending what is refused waits longer after each refusal (0.05 s
+    doubling to 1 s) before its next message is read; the controller's own mistakes are answered at
+    once. bench/flood.py measures what this does for the controller's latency under a flood."""
+    async with running_service(server__hello_timeout_s=3.0) as service:
+        flood = await connect(service.url)
+        for _ in range(300):
+            await flood.send("x")
+        answered = 0
+        start = time.monotonic()
+        with contextlib.suppress(TimeoutError):
+            async with asyncio.timeout(1.4):
+                while True:
+                    await flood.recv()
+                    answered += 1
+        assert 2 <= answered <= 6, f"{answered} of 300 garbage messages answered in 1.4 s"  # was all 300
+        assert service.counters["strikes"] >= answered - 1
+
+        controller = await open_raw(service.url)
+        await next_of(controller, "scene")
+        t0 = time.monotonic()
+        for _ in range(20):
+            await controller.send("x")
+        for _ in range(20):
+            assert (await next_of(controller, "error"))["code"] == "bad_json"
+        assert time.monotonic() - t0 < 1.0  # no strike delay for the controller
+        await controller.close()
+        assert time.monotonic() - start < 3.0
+        assert await closed_code(flood) == 1008  # and the flood still ends at the hello deadline
 
 
 async def test_unfinished_fragmented_message_is_closed_at_the_hello_deadline(running_service: Any) -> None:
