@@ -4,7 +4,7 @@ VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 
-.PHONY: demo test test-all lint docs bench weights heldout eval study web clean
+.PHONY: demo test test-all lint docs bench soak weights heldout eval study web clean
 
 $(STAMP): pyproject.toml
 	@test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
@@ -38,6 +38,13 @@ bench: $(STAMP)
 	$(BIN)/python bench/sim.py
 	$(BIN)/python bench/controller.py
 	$(BIN)/python bench/servo.py
+	$(BIN)/python bench/hold.py
+	$(BIN)/python bench/flood.py
+	$(BIN)/python bench/perception.py
+
+# One hour at 90 Hz with the learned model and the simulated arm: RSS and latency over time.
+soak: $(STAMP)
+	$(BIN)/python bench/soak.py --minutes 60
 
 # Datasets: the paper-sized one (p1-p5, 60 Hz; LOSO), the broad training mix, a validation set for
 # the controller thresholds and the held-out test sets (docs/data.md). Seeds never overlap.
