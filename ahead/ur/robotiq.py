@@ -180,6 +180,11 @@ class RobotiqGripper:
         self._writer: asyncio.StreamWriter | None = None
         self._lock = asyncio.Lock()
 
+    @property
+    def connected(self) -> bool:
+        """False before :meth:`connect` and after any failed exchange (the client closes itself then)."""
+        return self._writer is not None
+
     async def connect(self) -> None:
         try:
             self._reader, self._writer = await asyncio.wait_for(
@@ -222,6 +227,7 @@ class RobotiqGripper:
                 while True:
                     chunk = await asyncio.wait_for(reader.read(256), max(deadline - loop.time(), 0.0))
                     if not chunk:
+                        await self.close()
                         raise GripperError(f"the URCap closed the connection during {what!r}; reconnect")
                     buffer += chunk
                     text = buffer.decode("ascii", "replace")
@@ -260,17 +266,32 @@ class RobotiqGripper:
             raise fault_error(status.flt, status)
         return status
 
-    async def activate(self, *, timeout: float = 5.0, poll_s: float = 0.05) -> GripperStatus:
-        """Activate (SET ACT 1, then wait for STA 3); a no-op when already active without a fault.
+    async def activate(
+        self, *, timeout: float = 5.0, reset_timeout: float = 2.0, poll_s: float = 0.02
+    ) -> GripperStatus:
+        """Activate the gripper the way Robotiq's own URCap scripts do; a no-op when already active.
 
-        A reset (ACT 0) comes first when the gripper is not active, because activation needs a rising edge.
+        Reset first (SET ACT 0) and wait until the gripper reports it done (STA 0): an ACT 1 sent
+        before that is lost, since activation needs a rising edge on a reset gripper. Then SET ACT 1
+        and wait for STA 3. Each wait has its own timeout and error.
         """
         current = await self.status(check=False)
         if current.active and current.act == 1 and current.flt == 0:
             return current
         await self.set_vars({"ACT": 0})
-        await self.set_vars({"ACT": 1})
         loop = asyncio.get_running_loop()
+        deadline = loop.time() + reset_timeout
+        while current.sta != 0 or current.act != 0:
+            await asyncio.sleep(poll_s)
+            current = await self.status(check=False)
+            if (current.sta != 0 or current.act != 0) and loop.time() >= deadline:
+                raise GripperError(
+                    f"gripper did not reset within {reset_timeout} s of ACT=0 (STA={current.sta}, "
+                    f"ACT={current.act}, FLT={current.flt}); check the gripper cable and power, and that "
+                    "no other program drives the gripper, then activate again",
+                    status=current,
+                )
+        await self.set_vars({"ACT": 1})
         deadline = loop.time() + timeout
         while True:
             current = await self.status(check=False)

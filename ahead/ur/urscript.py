@@ -1,24 +1,38 @@
 """The URScript program AHEAD uploads to the controller, and the upload itself (secondary interface, 30002).
 
-The program is the usual RTDE servo pattern: AHEAD writes six set-points to input double registers and
-a command to an input int register; the program servos to them every control cycle. The RTDE watchdog
-on the command register stops the program when AHEAD stops writing it (a crashed or frozen client), so
-the arm never follows a stale set-point. Commands: 0 hold (keep the last target), 1 servo, 2 stop (exit).
-Registers 24-47 are the ones the controller leaves to external RTDE clients.
+The program is the usual RTDE servo pattern: AHEAD writes six joint set-points to input double
+registers, a command to an input int register and its session token to another; the program servos
+to them every control cycle (``servoj``: e-series has no ``servol``). It guards itself:
+
+* the RTDE watchdog on the command register stops the program when AHEAD stops writing it (a crashed
+  or frozen client), so the arm never follows a stale set-point for longer than ``1 / watchdog_hz``;
+* it moves only while the token register holds the token baked into this upload: registers keep their
+  values across programs, so a set-point left by an earlier session (or a crashed one) never moves a
+  freshly started program; every session starts in hold, until its driver writes the new token;
+* each accepted set-point may differ from the previous one by at most ``max_step`` per joint (the
+  UR10e's joint speeds over one period, with a margin for late packages); a bigger step stops the
+  program (status -1 on the output register after the heartbeat) instead of jumping.
+
+Commands: 0 hold (keep the last target), 1 servo, 2 stop (exit). Registers 24-47 are the ones the
+controller leaves to external RTDE clients.
 """
 
 from __future__ import annotations
 
-import asyncio
-import contextlib
 import math
 import re
+import secrets
+from collections.abc import Sequence
 
-from ahead.errors import RobotError
+from ahead.motion import ur10e
+from ahead.ur.secondary import SECONDARY_PORT, SecondaryClient
 
-SECONDARY_PORT = 30002
+__all__ = ["SECONDARY_PORT", "max_steps", "new_token", "servo_program", "upload_program"]
+
 REGISTER_RANGE = range(24, 48)
 CMD_HOLD, CMD_SERVO, CMD_STOP = 0, 1, 2
+STATUS_STEP_STOP = -1  # what the status register says after a too-big step stopped the program
+STEP_MARGIN = 3.0  # a step may be this many periods of full joint speed (two late packages)
 
 _NAME = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
 
@@ -46,74 +60,105 @@ def _fmt(value: float) -> str:
     return text if "e" not in text else f"{value:.10f}".rstrip("0")
 
 
+def max_steps(dt: float, margin: float = STEP_MARGIN) -> tuple[float, ...]:
+    """The largest joint change (rad) the program accepts between two set-points ``dt`` apart."""
+    return tuple(round(v * dt * margin, 6) for v in ur10e.JOINT_SPEED_LIMITS)
+
+
+def new_token(previous: int | None = None) -> int:
+    """A fresh session token (1 .. 2^31-1), never the previous one."""
+    while True:
+        token = secrets.randbelow(2**31 - 1) + 1
+        if token != previous:
+            return token
+
+
 def servo_program(
     *,
+    token: int,
     setpoint_register: int = 24,
     watchdog_register: int = 24,
     command_register: int | None = None,
+    token_register: int = 25,
     heartbeat_register: int = 24,
-    watchdog_hz: float = 10.0,
+    watchdog_hz: float = 50.0,
     mode: str = "servoj",
     gain: float = 300,
     lookahead: float = 0.1,
     dt: float = 0.002,
+    max_step: Sequence[float] | None = None,
     name: str = "ahead_servo",
 ) -> str:
     """The servo program as URScript text.
 
-    - ``setpoint_register``: six input double registers from here (joint angles in rad for ``servoj``,
-      a pose ``[x, y, z, rx, ry, rz]`` for ``servol``).
+    - ``token``: the session token (1 .. 2^31-1, :func:`new_token`); the program moves only while
+      ``input_int_register_<token_register>`` holds it.
+    - ``setpoint_register``: six input double registers from here (joint angles, rad).
     - ``watchdog_register``: the input int register the RTDE watchdog watches (``"stop"`` action);
       ``command_register`` (default: the same register) carries 0 hold / 1 servo / 2 stop, so every
       command AHEAD writes also kicks the watchdog.
     - ``heartbeat_register``: output int register counting control cycles (AHEAD sees the program live);
-      the one after it echoes the last command.
+      the one after it is the status: the last command, or -1 after a too-big step stopped it.
     - ``gain`` 100-2000, ``lookahead`` 0.03-0.2 s, ``dt`` 0.002-0.1 s, as in
       ``servoj(q, a, v, t, lookahead_time, gain)`` (a and v are unused by servoj and sent as 0).
+    - ``max_step``: per-joint limit on a set-point change (rad), default :func:`max_steps` of ``dt``.
+    - ``mode``: only ``"servoj"``; PolyScope 5 (e-series) has no ``servol``.
 
     The gripper is not commanded here: the Robotiq URCap's socket (63352) drives it, see ``ahead.ur.robotiq``.
     """
-    if mode not in ("servoj", "servol"):
-        raise ValueError(f"mode must be 'servoj' or 'servol', got {mode!r}")
+    if mode != "servoj":
+        why = "PolyScope 5 (e-series) has no servol" if mode == "servol" else "the only servo mode is servoj"
+        raise ValueError(f"mode must be 'servoj', got {mode!r}: {why}; servo joint set-points with servoj")
     if not isinstance(name, str) or not _NAME.match(name):
         raise ValueError(f"name must be a URScript identifier, got {name!r}")
+    if isinstance(token, bool) or not isinstance(token, int) or not 1 <= token < 2**31:
+        raise ValueError(f"token must be an int within 1..2^31-1 (new_token()), got {token!r}")
     r = _register("setpoint_register", setpoint_register, 6)
     w = _register("watchdog_register", watchdog_register)
     c = _register("command_register", w if command_register is None else command_register)
+    k = _register("token_register", token_register)
+    if k == c:
+        raise ValueError(f"token_register must differ from command_register ({c}), got {k}")
     h = _register("heartbeat_register", heartbeat_register, 2)
     hz = _number("watchdog_hz", watchdog_hz, 0.1, 500.0)
     g = _number("gain", gain, 100.0, 2000.0)
     la = _number("lookahead", lookahead, 0.03, 0.2)
     t = _number("dt", dt, 0.002, 0.1)
+    steps = tuple(max_steps(t) if max_step is None else max_step)
+    if len(steps) != 6:
+        raise ValueError(f"max_step must give six joint limits, got {len(steps)}")
+    for j, s in enumerate(steps):
+        _number(f"max_step[{j}]", s, 1e-6, 0.5)
 
     reads = ", ".join(f"read_input_float_register({r + i})" for i in range(6))
-    if mode == "servoj":
-        target_init = "get_actual_joint_positions()"
-        target_read = f"[{reads}]"
-    else:
-        target_init = "get_actual_tcp_pose()"
-        target_read = f"p[{reads}]"
-    move = f"{mode}(target, 0, 0, {_fmt(t)}, {_fmt(la)}, {_fmt(g)})"
+    too_big = " or ".join(f"norm(q[{j}] - target[{j}]) > {_fmt(s)}" for j, s in enumerate(steps))
     lines = [
         f"def {name}():",
         "  # Generated by AHEAD (ahead.ur.urscript.servo_program). Commands on input_int_register_"
-        f"{c}: 0 hold, 1 servo, 2 stop.",
+        f"{c}: 0 hold, 1 servo, 2 stop; moves only while input_int_register_{k} == {token}.",
         f'  rtde_set_watchdog("input_int_register_{w}", {_fmt(hz)}, "stop")',
         f'  textmsg("AHEAD servo: watchdog on input_int_register_{w} at {_fmt(hz)} Hz")',
-        f"  target = {target_init}",
+        f"  token = {token}",
+        "  target = get_actual_joint_positions()",
         "  beat = 0",
+        f"  why = {CMD_STOP}",
         f"  write_output_integer_register({h}, beat)",
-        f"  write_output_integer_register({h + 1}, 0)",
+        f"  write_output_integer_register({h + 1}, {CMD_HOLD})",
         "  while True:",
         f"    cmd = read_input_integer_register({c})",
         f"    write_output_integer_register({h + 1}, cmd)",
         f"    if cmd == {CMD_STOP}:",
         "      break",
         "    end",
-        f"    if cmd == {CMD_SERVO}:",
-        f"      target = {target_read}",
+        f"    if cmd == {CMD_SERVO} and read_input_integer_register({k}) == token:",
+        f"      q = [{reads}]",
+        f"      if {too_big}:",
+        f"        why = {STATUS_STEP_STOP}",
+        "        break",
+        "      end",
+        "      target = q",
         "    end",
-        f"    {move}",
+        f"    servoj(target, 0, 0, {_fmt(t)}, {_fmt(la)}, {_fmt(g)})",
         "    beat = beat + 1",
         "    if beat > 1000000000:",
         "      beat = 0",
@@ -121,8 +166,12 @@ def servo_program(
         f"    write_output_integer_register({h}, beat)",
         "  end",
         "  stopj(2.0)",
-        f"  write_output_integer_register({h + 1}, {CMD_STOP})",
-        '  textmsg("AHEAD servo: stopped on command")',
+        f"  write_output_integer_register({h + 1}, why)",
+        f"  if why == {STATUS_STEP_STOP}:",
+        '    textmsg("AHEAD servo: stopped: a set-point stepped further than max_step in one period")',
+        "  else:",
+        '    textmsg("AHEAD servo: stopped on command")',
+        "  end",
         "end",
     ]
     return "\n".join(lines) + "\n"
@@ -131,20 +180,10 @@ def servo_program(
 async def upload_program(
     program: str, *, host: str = "127.0.0.1", port: int = SECONDARY_PORT, timeout: float = 2.0
 ) -> None:
-    """Send a program to the secondary interface; the controller starts it, replacing any running one."""
-    if not program.endswith("\n"):
-        program += "\n"
-    try:
-        _, writer = await asyncio.wait_for(asyncio.open_connection(host, port), timeout)
-    except (OSError, TimeoutError) as exc:
-        raise RobotError(
-            f"cannot reach the secondary interface at {host}:{port} ({exc or 'timed out'}); check the robot "
-            "is on and in Remote Control"
-        ) from exc
-    try:
-        writer.write(program.encode("utf-8"))
-        await asyncio.wait_for(writer.drain(), timeout)
-    finally:
-        writer.close()
-        with contextlib.suppress(OSError, TimeoutError):
-            await asyncio.wait_for(writer.wait_closed(), timeout)
+    """Send a program to the secondary interface; the controller starts it, replacing any running one.
+
+    Fire and forget: the controller answers only if it refuses the program (see ``SecondaryClient``
+    to hear that, and ``ahead.ur.secondary.not_started_reason`` for a program silently ignored).
+    """
+    async with SecondaryClient(host, port, timeout=timeout) as secondary:
+        await secondary.send(program)

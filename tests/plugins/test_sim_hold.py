@@ -62,10 +62,10 @@ async def test_a_starved_wall_clock_simulator_slips_instead_of_stalling_the_serv
     await robot.start(RobotScene.build(Scene(), load_config(None, {}).calibration.build()))
     try:
         world = robot.sim
-        while world.time < 0.05:  # running
+        while world.time < 0.05:  # running  # noqa: ASYNC110 (polls the simulator, no event to wait on)
             await asyncio.sleep(0.01)
         before = float(world.time)
-        time.sleep(0.6)  # the whole process busy elsewhere: no task runs
+        time.sleep(0.6)  # noqa: ASYNC251 (the point: the whole process busy, no task runs)
         for _ in range(100):  # until the simulator's task has had its turn (no other task runs)
             if robot.slipped_s:
                 break

@@ -5,6 +5,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
+import pytest
 
 from ahead.motion import ur10e
 from ahead.motion.kinematics import UR10eKinematics
@@ -91,3 +92,72 @@ def test_outputs_report_the_tcp_as_a_ur_pose() -> None:
     assert np.allclose(rebuilt, rot, atol=1e-9)
     assert np.allclose(rotation_vector(np.eye(3)), 0.0)
     assert out["robot_mode"] == 7 and out["safety_mode"] == 1
+
+
+def test_the_arm_lags_a_moving_target_by_its_lookahead() -> None:
+    """servoj's lookahead smooths the target: the arm follows a ramp about speed x lookahead behind."""
+    arm = EmulatedArm()
+    arm.play(PROGRAM)  # lookahead 0.1 s
+    speed = 0.5  # rad/s on the base, well under its 120 deg/s limit
+    goal = ur10e.HOME_Q.copy()
+    for _ in range(500):  # 1 s of a ramp
+        goal[0] += speed * DT
+        tick(arm, goal)
+    lag = goal[0] - arm.q[0]
+    assert lag == pytest.approx(speed * PROGRAM.lookahead, rel=0.05)
+    for _ in range(250):  # the target stops: the arm settles within a few lookaheads
+        tick(arm, goal)
+    assert abs(goal[0] - arm.q[0]) < 1e-3
+
+
+def test_the_speed_slider_slows_the_arm() -> None:
+    full, slowed = EmulatedArm(), EmulatedArm(speed_slider=0.3)
+    goal = ur10e.HOME_Q + np.array([0.004, 0, 0, 0, 0, 0])
+    for arm in (full, slowed):
+        arm.play(PROGRAM)
+        for _ in range(25):  # 50 ms
+            tick(arm, goal)
+    assert slowed.outputs()["speed_scaling"] == 0.3 and slowed.outputs()["target_speed_fraction"] == 0.3
+    moved_full, moved_slowed = full.q[0] - ur10e.HOME_Q[0], slowed.q[0] - ur10e.HOME_Q[0]
+    assert moved_slowed < 0.45 * moved_full  # 1 - exp(-0.015/0.1) against 1 - exp(-0.05/0.1)
+
+
+TOKENED = ServoProgram(
+    "ahead_servo",
+    setpoint_register=24,
+    command_register=24,
+    watchdog_register=24,
+    token_register=25,
+    token=77,
+    max_step=(0.01,) * 6,
+    heartbeat_register=24,
+)
+
+
+def test_only_the_session_token_moves_the_arm() -> None:
+    arm = EmulatedArm()
+    arm.play(TOKENED)
+    goal = ur10e.HOME_Q + np.array([0.005, 0, 0, 0, 0, 0])
+    for token in (0, 76):  # nothing, or a stale session's token: hold
+        for _ in range(50):
+            arm.input_updated("input_int_register_24")
+            arm.step(DT, registers(goal, 1) | {"input_int_register_25": token})
+        assert np.array_equal(arm.q, ur10e.HOME_Q)
+    for _ in range(50):
+        arm.input_updated("input_int_register_24")
+        arm.step(DT, registers(goal, 1) | {"input_int_register_25": 77})
+    assert arm.q[0] > ur10e.HOME_Q[0] + 0.002
+    assert arm.outputs()["output_int_register_24"] == 150  # the heartbeat counts cycles
+
+
+def test_a_step_over_max_step_stops_the_program() -> None:
+    arm = EmulatedArm()
+    arm.play(TOKENED)
+    ok = ur10e.HOME_Q + np.array([0.009, 0, 0, 0, 0, 0])
+    arm.step(DT, registers(ok, 1) | {"input_int_register_25": 77})
+    assert arm.program is not None
+    jump = ok + np.array([0.0, 0.011, 0, 0, 0, 0])
+    arm.step(DT, registers(jump, 1) | {"input_int_register_25": 77})
+    assert arm.program is None and arm.outputs()["output_int_register_25"] == -1
+    assert "shoulder_lift" in arm.events[-1][1] and "max_step" in arm.events[-1][1]
+    assert arm.q[1] == ur10e.HOME_Q[1]  # the jump was never taken

@@ -1,22 +1,29 @@
 """The emulated controller as a whole: a servo program uploaded over the secondary interface, set-points
-over RTDE, the watchdog and a protective stop, seen through our RTDE and dashboard clients."""
+over RTDE, the watchdog, a protective stop, and what an honest controller refuses (stale registers, a
+jumping set-point, a function e-series lacks, an upload in Local control), seen through our clients."""
 
 from __future__ import annotations
 
 import asyncio
 import contextlib
+from collections.abc import AsyncIterator, Callable
 
 import numpy as np
+import pytest
 
 from ahead.motion import ur10e
 from ahead.ur.dashboard import DashboardClient
 from ahead.ur.emulator.controller import EmulatedController, EmulatorPorts
 from ahead.ur.rtde.client import RTDEClient
-from ahead.ur.urscript import CMD_SERVO, servo_program, upload_program
+from ahead.ur.rtde.codec import Recipe
+from ahead.ur.secondary import KEY, SecondaryClient, not_started_reason, refused_reason
+from ahead.ur.urscript import CMD_SERVO, STATUS_STEP_STOP, servo_program, upload_program
 from tests.polling import until
 
 SETPOINTS = [f"input_double_register_{24 + k}" for k in range(6)]
-OUTPUTS = ["actual_q", "robot_mode", "safety_mode", "runtime_state"]
+INPUTS = [*SETPOINTS, "input_int_register_24", "input_int_register_25"]
+OUTPUTS = ["actual_q", "robot_mode", "safety_mode", "runtime_state", "output_int_register_25"]
+TOKEN = 90210
 
 
 async def _latest(rtde: RTDEClient, seconds: float) -> dict[str, object]:
@@ -29,57 +36,171 @@ async def _latest(rtde: RTDEClient, seconds: float) -> dict[str, object]:
     return latest
 
 
-async def test_servo_program_moves_the_arm_until_the_watchdog_stops_it() -> None:
-    async with (
-        EmulatedController(EmulatorPorts.ephemeral()) as ur,
-        RTDEClient("127.0.0.1", ur.rtde.port) as rtde,
-    ):
-        out = await rtde.setup_outputs(OUTPUTS, frequency=125.0)
-        inp = await rtde.setup_inputs([*SETPOINTS, "input_int_register_24"])
-        await rtde.start()
-        await upload_program(servo_program(), port=ur.secondary.port)
+def _values(q: np.ndarray, command: int, token: int = TOKEN) -> dict[str, float | int]:
+    return {
+        **{name: float(v) for name, v in zip(SETPOINTS, q, strict=True)},
+        "input_int_register_24": command,
+        "input_int_register_25": token,
+    }
+
+
+@contextlib.asynccontextmanager
+async def _streaming(
+    rtde: RTDEClient, inp: Recipe, values: Callable[[], dict[str, float | int]]
+) -> AsyncIterator[None]:
+    """Send ``values()`` every 10 ms (a client at 100 Hz feeds the 50 Hz watchdog) while inside."""
+
+    async def stream() -> None:
+        while True:
+            await rtde.send(inp, values())
+            await asyncio.sleep(0.01)
+
+    task = asyncio.create_task(stream())
+    try:
+        yield
+    finally:
+        task.cancel()
+        with contextlib.suppress(asyncio.CancelledError):
+            await task
+
+
+@pytest.fixture
+async def ur() -> AsyncIterator[EmulatedController]:
+    async with EmulatedController(EmulatorPorts.ephemeral()) as controller:
+        yield controller
+
+
+async def _connect(ur: EmulatedController, rtde: RTDEClient) -> Recipe:
+    await rtde.setup_outputs(OUTPUTS, frequency=125.0)
+    inp = await rtde.setup_inputs(INPUTS)
+    await rtde.start()
+    return inp
+
+
+async def test_servo_program_moves_the_arm_until_the_watchdog_stops_it(ur: EmulatedController) -> None:
+    async with RTDEClient("127.0.0.1", ur.rtde.port) as rtde:
+        inp = await _connect(ur, rtde)
+        await upload_program(servo_program(token=TOKEN), port=ur.secondary.port)
         await until(lambda: ur.arm.program is not None, "the program to play")
         goal = ur10e.HOME_Q + np.array([0.3, -0.1, 0.1, 0.0, 0.0, 0.2])
-        values = {name: float(v) for name, v in zip(SETPOINTS, goal, strict=True)}
+        # a ramp, as a driver streams it: one small step per 10 ms until the goal
+        start, ramp = ur10e.HOME_Q.copy(), {"k": 0}
 
-        async def stream() -> None:
-            while True:  # paced on purpose: a client sending set-points at 100 Hz feeds the watchdog
-                await rtde.send(inp, {**values, "input_int_register_24": CMD_SERVO})
-                await asyncio.sleep(0.01)
+        def ramped() -> dict[str, float | int]:
+            ramp["k"] += 1
+            return _values(start + (goal - start) * min(1.0, ramp["k"] / 100), CMD_SERVO)
 
-        streaming = asyncio.create_task(stream())
-        started = ur.arm.time
-        await until(lambda: np.allclose(ur.arm.q, goal, atol=1e-6), "the arm to reach the goal")
-        assert ur.arm.time - started < 0.6  # emulator time: the base needs 0.14 s at 120 deg/s
-        state = await _latest(rtde, 0.05)
-        assert np.allclose(state["actual_q"], goal, atol=1e-6)  # type: ignore[arg-type]
-        assert state["runtime_state"] == 2  # PLAYING
-        streaming.cancel()
-        with contextlib.suppress(asyncio.CancelledError):
-            await streaming
-        stalled = ur.arm.time  # the client stalls: no input package for 0.3 s > 1 / 10 Hz
+        async with _streaming(rtde, inp, ramped):
+            started = ur.arm.time
+            await until(lambda: np.allclose(ur.arm.q, goal, atol=1e-4), "the arm to reach the goal")
+            # the arm lags the target (servoj's lookahead), then settles: emulator time, 1 s ramp + lag
+            assert 1.0 < ur.arm.time - started < 2.5
+            state = await _latest(rtde, 0.05)
+            assert np.allclose(state["actual_q"], goal, atol=1e-4)  # type: ignore[arg-type]
+            assert state["runtime_state"] == 2  # PLAYING
+        stalled = ur.arm.time  # the client stalls: no input package for 0.3 s > 1 / 50 Hz
         await until(lambda: ur.arm.time >= stalled + 0.3, "0.3 s of emulator periods")
         state = await _latest(rtde, 0.05)
         assert state["runtime_state"] == 1 and ur.arm.program is None  # STOPPED
         assert not ur.programs.running and any("watchdog" in e for e in ur.programs.errors)
-        assert out.names == tuple(OUTPUTS)
 
 
-async def test_a_protective_stop_shows_on_rtde_and_the_dashboard() -> None:
+async def test_stale_registers_never_move_a_fresh_program(ur: EmulatedController) -> None:
+    """A crashed session left a servo command and far set-points in the registers: a program with a
+    new token holds until its own token arrives (without the token it would servo there at once)."""
+    far = ur10e.HOME_Q + np.array([0.5, 0.0, 0.0, 0.0, 0.0, 0.0])
+    async with RTDEClient("127.0.0.1", ur.rtde.port) as old:
+        inp = await _connect(ur, old)
+        await old.send(inp, _values(far, CMD_SERVO, token=1111))
+        await until(lambda: ur.state.inputs.get("input_int_register_25") == 1111, "the stale package")
+    async with RTDEClient("127.0.0.1", ur.rtde.port) as rtde:
+        await rtde.setup_outputs(OUTPUTS, frequency=125.0)
+        await rtde.start()
+        await upload_program(servo_program(token=TOKEN, watchdog_hz=0.5), port=ur.secondary.port)
+        await until(lambda: ur.arm.program is not None, "the program to play")
+        started = ur.arm.time
+        await until(lambda: ur.arm.time > started + 0.3, "0.3 s of emulator periods")
+        assert np.allclose(ur.arm.q, ur10e.HOME_Q, atol=1e-9) and ur.arm.program is not None
+
+
+async def test_a_jumping_set_point_stops_the_program(ur: EmulatedController) -> None:
+    async with RTDEClient("127.0.0.1", ur.rtde.port) as rtde:
+        inp = await _connect(ur, rtde)
+        await upload_program(servo_program(token=TOKEN), port=ur.secondary.port)
+        await until(lambda: ur.arm.program is not None, "the program to play")
+        jump = ur10e.HOME_Q + np.array([0.0, 0.0, 0.0, 0.0, 0.0, 0.05])  # 50 mrad in one period
+        async with _streaming(rtde, inp, lambda: _values(jump, CMD_SERVO)):
+            await until(lambda: ur.arm.program is None, "the program to stop")
+            state = await _latest(rtde, 0.05)
+        assert state["output_int_register_25"] == STATUS_STEP_STOP and state["runtime_state"] == 1
+        assert np.abs(ur.arm.q - ur10e.HOME_Q).max() < 1e-9  # it never went there
+        assert any("max_step" in what for _, what in ur.arm.events)
+
+
+async def test_the_speed_slider_slows_the_arm(ur: EmulatedController) -> None:
+    async with RTDEClient("127.0.0.1", ur.rtde.port) as rtde:
+        await rtde.setup_outputs(["speed_scaling", "target_speed_fraction"], frequency=125.0)
+        inp = await rtde.setup_inputs(INPUTS)
+        await rtde.start()
+        ur.set_speed_slider(0.3)
+        state = await _latest(rtde, 0.05)
+        assert state == {"speed_scaling": 0.3, "target_speed_fraction": 0.3}
+        await upload_program(servo_program(token=TOKEN), port=ur.secondary.port)
+        await until(lambda: ur.arm.program is not None, "the program to play")
+        goal = ur10e.HOME_Q + np.array([0.004, 0, 0, 0, 0, 0])  # within one step of max_step
+        async with _streaming(rtde, inp, lambda: _values(goal, CMD_SERVO)):
+            await until(lambda: ur.arm.q[0] > ur10e.HOME_Q[0] + 0.002, "the arm to move halfway")
+        # at 30 % the first-order lag is 1/0.3 as slow: halfway after ln 2 * 0.1 s / 0.3 = 0.23 s
+        assert ur.arm.events[-1][0] < ur.arm.time - 0.2
+
+
+async def test_a_protective_stop_shows_on_rtde_and_the_dashboard(ur: EmulatedController) -> None:
     async with (
-        EmulatedController(EmulatorPorts.ephemeral()) as ur,
         RTDEClient("127.0.0.1", ur.rtde.port) as rtde,
         DashboardClient(port=ur.dashboard.port) as dash,
     ):
         await rtde.setup_outputs(OUTPUTS, frequency=125.0)
         await rtde.start()
-        await upload_program(servo_program(), port=ur.secondary.port)
+        await upload_program(servo_program(token=TOKEN, watchdog_hz=0.5), port=ur.secondary.port)
         await until(lambda: ur.arm.program is not None, "the program to play")
         ur.protective_stop()
         state = await _latest(rtde, 0.05)
         assert state["safety_mode"] == 3 and state["runtime_state"] == 1
         assert await dash.safety_mode() == "PROTECTIVE_STOP"
         received = ur.programs.received
-        await upload_program(servo_program(), port=ur.secondary.port)  # refused while stopped
+        await upload_program(servo_program(token=TOKEN), port=ur.secondary.port)  # refused while stopped
         await until(lambda: ur.programs.received > received, "the emulator to receive the program")
         assert ur.arm.program is None
+
+
+async def test_a_function_e_series_lacks_is_refused_on_secondary(ur: EmulatedController) -> None:
+    program = servo_program(token=TOKEN).replace("servoj(", "servol(")  # what the old servol mode wrote
+    async with SecondaryClient("127.0.0.1", ur.secondary.port) as secondary:
+        await secondary.send(program)
+        await until(lambda: bool(secondary.exceptions()), "the controller's runtime exception")
+        [refused] = secondary.exceptions()
+    assert refused.text == "compile_error_name_not_found:servol:" and refused.line == 25
+    assert "'servol' is not a URScript function" in refused_reason(refused)
+    assert ur.arm.program is None and ur.programs.received == 0
+
+
+async def test_key_messages_tell_when_a_program_starts(ur: EmulatedController) -> None:
+    async with SecondaryClient("127.0.0.1", ur.secondary.port) as secondary:
+        await secondary.send(servo_program(token=TOKEN, watchdog_hz=0.5))
+        await until(lambda: any(m.kind == KEY for m in secondary.messages), "a key message")
+    started = next(m for m in secondary.messages if m.kind == KEY)
+    assert (started.text, started.title) == ("PROGRAM_XXX_STARTED", "ahead_servo")
+    assert secondary.exceptions() == []
+
+
+async def test_local_control_ignores_uploads_and_the_dashboard_says_why(ur: EmulatedController) -> None:
+    ur.dashboard_state.set_remote(False)
+    async with SecondaryClient("127.0.0.1", ur.secondary.port) as secondary:
+        await secondary.send(servo_program(token=TOKEN))
+        await until(lambda: ur.programs.ignored == 1, "the controller to drop the program")
+        reason = await not_started_reason("127.0.0.1", ur.dashboard.port)
+        assert secondary.exceptions() == []  # e-series says nothing on the secondary interface
+    assert ur.arm.program is None
+    assert "Local control" in reason and "switch it to Remote Control" in reason
+    ur.dashboard_state.set_remote(True)
+    assert "remote control is on" in await not_started_reason("127.0.0.1", ur.dashboard.port)

@@ -7,7 +7,7 @@ from collections.abc import AsyncIterator
 
 import pytest
 
-from ahead.ur.emulator.gripper import GripperModel, GripperServer
+from ahead.ur.emulator.gripper import ACTIVATION_S, RESET_S, GripperModel, GripperServer
 from ahead.ur.robotiq import (
     GripperError,
     GripperStatus,
@@ -101,6 +101,26 @@ def test_model_replies_and_manual_stepping() -> None:
     assert model.handle("nonsense") == "?"
 
 
+def test_model_reset_takes_time_and_an_early_activation_is_lost() -> None:
+    """ACT 0 -> STA 0 only after RESET_S; an ACT 1 before that never activates (no rising edge)."""
+    model = GripperModel()
+    model.handle("SET ACT 1")
+    model.step(ACTIVATION_S + 0.01)
+    assert model.sta == 3
+    model.handle("SET ACT 0")
+    assert model.sta == 3  # still resetting
+    model.handle("SET ACT 1")  # what the client did before the fix: right after ACT 0
+    for _ in range(100):
+        model.step(0.01)
+    assert model.act == 1 and model.sta == 0  # reset done, activation lost
+    model.handle("SET ACT 0")
+    model.step(RESET_S + 0.001)
+    assert model.sta == 0
+    model.handle("SET ACT 1")
+    model.step(ACTIVATION_S + 0.01)
+    assert model.sta == 3 and model.activations == 2
+
+
 def test_model_requires_activation() -> None:
     model = GripperModel()
     model.handle("SET POS 200 GTO 1")
@@ -116,6 +136,33 @@ async def test_activate(gripper: RobotiqGripper, server: GripperServer) -> None:
     status = await gripper.activate(timeout=2.0)
     assert status.active and status.act == 1 and status.flt == 0
     assert await gripper.activate() == await gripper.status()  # already active: no reset
+
+
+async def test_reactivation_waits_for_the_reset(gripper: RobotiqGripper, server: GripperServer) -> None:
+    """Re-activating an active gripper (after a fault) resets it first and waits for STA 0, so the
+    activation is not lost: STA 3 again with a second activation counted."""
+    await gripper.activate()
+    server.model.fault(14)
+    status = await gripper.activate(timeout=2.0)
+    assert status.active and status.flt == 0 and server.model.activations == 2
+
+
+async def test_a_reset_that_never_finishes_is_clear(server: GripperServer) -> None:
+    async with RobotiqGripper("127.0.0.1", server.port) as grip:
+        await grip.activate()
+        server.time_scale = 0.0  # the gripper never finishes its reset
+        server.model.fault(13)
+        with pytest.raises(GripperError, match=r"did not reset within 0.2 s of ACT=0 \(STA=3"):
+            await grip.activate(reset_timeout=0.2)
+
+
+async def test_a_closed_connection_closes_the_client(server: GripperServer) -> None:
+    async with RobotiqGripper("127.0.0.1", server.port) as grip:
+        assert grip.connected
+        await server.disconnect_clients()
+        with pytest.raises(GripperError, match=r"closed the connection|connection lost"):
+            await grip.status()
+        assert not grip.connected  # the driver sees it must reconnect
 
 
 async def test_activation_timeout_is_clear(server: GripperServer) -> None:

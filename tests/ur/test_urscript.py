@@ -7,9 +7,13 @@ import re
 import pytest
 
 from ahead.errors import RobotError
+from ahead.motion import ur10e
+from ahead.ur.emulator.script_check import check
 from ahead.ur.emulator.secondary import ProgramState, SecondaryServer, parse_program
-from ahead.ur.urscript import servo_program, upload_program
+from ahead.ur.urscript import max_steps, new_token, servo_program, upload_program
 from tests.polling import until
+
+TOKEN = 4242
 
 
 def _code(text: str) -> list[str]:
@@ -17,7 +21,7 @@ def _code(text: str) -> list[str]:
 
 
 def test_program_shape_and_registers() -> None:
-    text = servo_program()
+    text = servo_program(token=TOKEN)
     code = _code(text)
     assert code[0] == "def ahead_servo():" and code[-1] == "end" and text.endswith("end\n")
     opens = sum(bool(re.match(r"\s*(def|if|while|for|thread)\b.*:$", line)) for line in code)
@@ -25,33 +29,59 @@ def test_program_shape_and_registers() -> None:
     watchdog = next(i for i, line in enumerate(code) if "rtde_set_watchdog" in line)
     loop = next(i for i, line in enumerate(code) if line.strip() == "while True:")
     assert watchdog < loop, "the watchdog must be armed before the servo loop"
-    assert 'rtde_set_watchdog("input_int_register_24", 10.0, "stop")' in text
+    assert 'rtde_set_watchdog("input_int_register_24", 50.0, "stop")' in text  # 20 ms after a crash
     assert [int(n) for n in re.findall(r"read_input_float_register\((\d+)\)", text)] == list(range(24, 30))
     assert "read_input_integer_register(24)" in text
     assert "servoj(target, 0, 0, 0.002, 0.1, 300.0)" in text
     assert "write_output_integer_register(24, beat)" in text
     assert "stopj(" in text.split("while True:")[1]  # the exit path stops the arm
+    # it moves only for this session's token, and refuses a set-point that jumps
+    assert f"token = {TOKEN}" in text
+    assert "if cmd == 1 and read_input_integer_register(25) == token:" in text
+    assert "norm(q[0] - target[0]) > 0.012566" in text and "norm(q[5] - target[5]) > 0.01885" in text
+    assert check(text) is None  # every function it calls is an e-series one
+
+
+def test_step_limit_is_the_joint_speed_over_a_period_with_margin() -> None:
+    steps = max_steps(0.002)
+    per_period = [v * 0.002 for v in ur10e.JOINT_SPEED_LIMITS]
+    assert all(2.5 * p < s < 4 * p for s, p in zip(steps, per_period, strict=True))
+    assert max_steps(0.004) == pytest.approx([2 * s for s in steps], abs=2e-6)
+
+
+def test_tokens_are_fresh() -> None:
+    first = new_token()
+    assert 1 <= first < 2**31
+    assert all(new_token(first) != first for _ in range(200))
 
 
 def test_program_options() -> None:
     text = servo_program(
+        token=7,
         setpoint_register=30,
         watchdog_register=40,
         command_register=41,
+        token_register=42,
         heartbeat_register=44,
         watchdog_hz=25,
-        mode="servol",
         gain=500,
         lookahead=0.05,
         dt=0.004,
+        max_step=(0.1,) * 6,
         name="teleop",
     )
     assert text.startswith("def teleop():")
     assert 'rtde_set_watchdog("input_int_register_40", 25.0, "stop")' in text
-    assert "read_input_integer_register(41)" in text
-    assert "p[read_input_float_register(30)" in text and "read_input_float_register(35)]" in text
-    assert "servol(target, 0, 0, 0.004, 0.05, 500.0)" in text
-    assert "get_actual_tcp_pose()" in text and "servoj(" not in text
+    assert "cmd = read_input_integer_register(41)" in text
+    assert "read_input_integer_register(42) == token" in text
+    assert "[read_input_float_register(30)" in text and "read_input_float_register(35)]" in text
+    assert "servoj(target, 0, 0, 0.004, 0.05, 500.0)" in text
+    assert "norm(q[3] - target[3]) > 0.1" in text
+
+
+def test_servol_is_refused_naming_e_series() -> None:
+    with pytest.raises(ValueError, match=r"got 'servol': PolyScope 5 \(e-series\) has no servol"):
+        servo_program(token=TOKEN, mode="servol")
 
 
 @pytest.mark.parametrize(
@@ -70,15 +100,20 @@ def test_program_options() -> None:
         ({"dt": 0.001}, "dt"),
         ({"mode": "movel"}, "mode"),
         ({"name": "1bad name"}, "name"),
+        ({"token": 0}, "token"),
+        ({"token": 2**31}, "token"),
+        ({"token_register": 24}, "token_register"),
+        ({"max_step": (0.1,) * 5}, "max_step"),
+        ({"max_step": (0.0,) * 6}, "max_step"),
     ],
 )
 def test_bad_arguments_are_named(kwargs: dict[str, object], argument: str) -> None:
     with pytest.raises(ValueError, match=argument):
-        servo_program(**kwargs)  # type: ignore[arg-type]
+        servo_program(**({"token": TOKEN} | kwargs))  # type: ignore[arg-type]
 
 
 def test_secondary_parser_reads_the_program() -> None:
-    parsed = parse_program(servo_program(watchdog_register=26, watchdog_hz=20.0))
+    parsed = parse_program(servo_program(token=TOKEN, watchdog_register=26, watchdog_hz=20.0))
     assert parsed.name == "ahead_servo"
     assert (parsed.watchdog_register, parsed.watchdog_hz, parsed.watchdog_action) == (26, 20.0, "stop")
     assert parsed.uses_servoj and not parsed.uses_servol
@@ -98,7 +133,7 @@ def test_program_state_streams_and_replaces() -> None:
     state = ProgramState()
     seen: list[str | None] = []
     state.listeners.append(lambda s: seen.append(s.name if s.running else None))
-    for line in servo_program().splitlines():
+    for line in servo_program(token=TOKEN).splitlines():
         state.feed_line(line)
     assert state.running and state.name == "ahead_servo" and state.watchdog_register == 24
     for line in ("def other():", "  if True:", "    sync()", "  end", "end"):
@@ -110,15 +145,16 @@ def test_program_state_streams_and_replaces() -> None:
 
 async def test_upload_to_emulated_secondary_interface() -> None:
     async with SecondaryServer(port=0) as server:
-        await upload_program(servo_program(watchdog_hz=12.5), port=server.port)
+        program = servo_program(token=TOKEN, watchdog_hz=12.5)
+        await upload_program(program, port=server.port)
         await until(lambda: server.state.running, "the program to start")
         assert server.state.name == "ahead_servo"
         assert server.state.watchdog_hz == 12.5
-        assert server.state.text == servo_program(watchdog_hz=12.5)
+        assert server.state.text == program
 
 
 async def test_upload_to_nothing_says_what_to_check() -> None:
     async with SecondaryServer(port=0) as server:
         port = server.port
     with pytest.raises(RobotError, match="secondary interface"):
-        await upload_program(servo_program(), port=port, timeout=0.5)
+        await upload_program(servo_program(token=TOKEN), port=port, timeout=0.5)

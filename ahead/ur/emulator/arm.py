@@ -4,9 +4,17 @@ It does what AHEAD's URScript servo program (``ahead.ur.urscript``) makes the re
 fails the way the real one fails:
 
 * a program plays only in robot mode RUNNING, safety NORMAL;
-* while it plays, the joints move toward the set-point registers (command 1) or the last target they
-  read (0), or stop and end the program (2), never faster than the UR10e's joint speed limits nor
-  outside its joint limits;
+* while it plays, the joints move toward the set-point registers (command 1, and only while the token
+  register holds the program's session token) or the last target they read (0), or stop and end the
+  program (2), never faster than the UR10e's joint speed limits nor outside its joint limits;
+* a set-point further than the program's ``max_step`` from the last one stops the program (status -1
+  on the register after the heartbeat), as AHEAD's URScript does;
+* the joints lag the target, as servoj's lookahead smooths it: a first-order lag with the program's
+  lookahead time as time constant (a pessimistic stand-in for UR's unpublished filter), so a moving
+  target is followed ``speed x lookahead`` behind and the arm settles after the target stops;
+* the speed slider (``speed_slider``, RTDE ``target_speed_fraction`` and ``speed_scaling``) slows the
+  controller's time: at 30 % the joints move at 30 % of their speed and fall behind an open-loop
+  stream of set-points;
 * the watchdog: if no RTDE input package updates its register for longer than ``1 / watchdog_hz``
   (``rtde_set_watchdog(..., "stop")``: updates count, not changes of value), the program stops and
   the arm decelerates to rest;
@@ -50,6 +58,11 @@ class ServoProgram:
     command_register: int  # input_int_register_N: 0 hold, 1 servo, 2 stop
     watchdog_register: int | None  # input_int_register_N the client must keep updating
     watchdog_hz: float = 10.0
+    token_register: int | None = None  # input_int_register_N that must hold ``token`` to move
+    token: int | None = None
+    max_step: tuple[float, ...] | None = None  # rad per joint between two accepted set-points
+    lookahead: float = 0.1  # servoj lookahead_time, s: the lag's time constant
+    heartbeat_register: int | None = None  # output_int_register_N counts cycles, N+1 is the status
 
 
 @dataclass
@@ -59,6 +72,7 @@ class EmulatedArm:
     safety_mode: int = SafetyMode.NORMAL
     runtime_state: int = RuntimeState.STOPPED
     time: float = 0.0
+    speed_slider: float = 1.0  # the pendant's speed slider, 0..1 (fault injection: set it for tests)
 
     def __post_init__(self) -> None:
         self.q = np.asarray(self.q, dtype=np.float64).reshape(6).copy()
@@ -68,6 +82,14 @@ class EmulatedArm:
         self.kinematics = UR10eKinematics()
         self.events: list[tuple[float, str]] = []  # (time, what happened), for tests and logs
         self._updated: dict[str, float] = {}  # input register -> time of its latest RTDE update
+        self.beats = 0
+        self._last_heartbeat: int | None = None
+        self.status = 0  # what the program writes after its heartbeat: last command, or -1 (step stop)
+
+    @property
+    def speed_scaling(self) -> float:
+        """The controller's time scale: the slider (no reduced mode or trajectory limits are modelled)."""
+        return min(max(self.speed_slider, 0.0), 1.0)
 
     # ------------------------------------------------------------------ control
 
@@ -82,6 +104,8 @@ class EmulatedArm:
         self.runtime_state = RuntimeState.PLAYING
         self._started = self.time
         self.target = self.q.copy()
+        self.beats, self.status = 0, 0
+        self._last_heartbeat = program.heartbeat_register
         self._event(f"program {program.name} playing")
         return True
 
@@ -120,15 +144,18 @@ class EmulatedArm:
         program = self.program
         if program is not None:
             command = inputs.get(f"input_int_register_{program.command_register}", 0)
-            if command == 1:
+            self.status = command if isinstance(command, int) else 0
+            if command == 1 and self._token_ok(program, inputs):
                 values = [
                     inputs.get(f"input_double_register_{program.setpoint_register + k}") for k in range(6)
                 ]
                 if all(isinstance(v, float | int) for v in values):
-                    self.target = np.clip(np.array(values, dtype=np.float64), _LOWER, _UPPER)
+                    self._servo_to(program, np.array(values, dtype=np.float64))
             elif command == 2:
                 self.stop_program("stop command")
             # 0 (or anything else): the program keeps servoing to the last target, as the URScript does
+            if self.program is not None:
+                self.beats += 1
         if self.safety_mode != SafetyMode.NORMAL:
             self.qd[:] = 0.0
             return
@@ -136,8 +163,30 @@ class EmulatedArm:
             speed = np.maximum(np.abs(self.qd) - STOP_DECELERATION * dt, 0.0)
             self.qd = np.sign(self.qd) * speed
         else:
-            self.qd = np.clip((self.target - self.q) / dt, -_SPEED, _SPEED)
+            scaled = dt * self.speed_scaling  # the controller's time runs at the slider's fraction
+            follow = 1.0 - math.exp(-scaled / max(self.program.lookahead, 1e-6))
+            limit = _SPEED * self.speed_scaling
+            self.qd = np.clip((self.target - self.q) * follow / dt, -limit, limit)
         self.q = np.clip(self.q + self.qd * dt, _LOWER, _UPPER)
+
+    def _token_ok(self, program: ServoProgram, inputs: Mapping[str, object]) -> bool:
+        if program.token_register is None:
+            return True
+        return inputs.get(f"input_int_register_{program.token_register}") == program.token
+
+    def _servo_to(self, program: ServoProgram, values: FloatArray) -> None:
+        if program.max_step is not None:
+            step = np.abs(values - self.target)
+            over = np.flatnonzero(step > np.array(program.max_step))
+            if over.size:
+                j = int(over[0])
+                self.stop_program(
+                    f"set-point step of {step[j]:.4f} rad on joint {ur10e.JOINT_NAMES[j]} is over the "
+                    f"program's max_step {program.max_step[j]:.4f} rad"
+                )
+                self.status = -1
+                return
+        self.target = np.clip(values, _LOWER, _UPPER)
 
     def _watchdog(self, program: ServoProgram) -> None:
         if program.watchdog_register is None:
@@ -163,7 +212,16 @@ class EmulatedArm:
             "robot_mode": int(self.robot_mode),
             "safety_mode": int(self.safety_mode),
             "runtime_state": int(self.runtime_state),
-        }
+            "speed_scaling": self.speed_scaling,
+            "target_speed_fraction": min(max(self.speed_slider, 0.0), 1.0),
+        } | self._heartbeat()
+
+    def _heartbeat(self) -> dict[str, object]:
+        """The program's output registers; they keep their last values after it ends, as registers do."""
+        h = self._last_heartbeat
+        if h is None:
+            return {}
+        return {f"output_int_register_{h}": self.beats, f"output_int_register_{h + 1}": self.status}
 
     def _event(self, what: str) -> None:
         self.events.append((self.time, what))

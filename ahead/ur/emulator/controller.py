@@ -4,7 +4,11 @@ dashboard and the gripper socket on 127.0.0.1, and an arm stepped at 500 Hz.
 The parts share state the way the real controller's do:
 
 * a URScript program sent to the secondary interface starts at once (as on the real controller) if
-  the arm may move; its register layout (set-points, command, watchdog) is read from its text;
+  the pendant is in Remote Control (``dashboard_state.set_remote``), it compiles against e-series
+  URScript and the arm may move; its register layout (set-points, command, token, watchdog, step
+  limit, lookahead) is read from its text;
+* the speed slider (:meth:`EmulatedController.set_speed_slider`) scales the arm's motion and shows as
+  ``speed_scaling`` / ``target_speed_fraction`` on RTDE;
 * the arm follows it from the RTDE input registers, and its joints, TCP, modes and runtime state are
   what RTDE publishes;
 * the dashboard's power, brake and remote-control state gate the arm; a protective stop injected on
@@ -18,6 +22,7 @@ import contextlib
 import logging
 import re
 import time
+from collections import deque
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 
@@ -37,6 +42,12 @@ log = logging.getLogger(__name__)
 
 _FLOAT_REG = re.compile(r"read_input_float_register\((\d+)\)")
 _INT_REG = re.compile(r"read_input_integer_register\((\d+)\)")
+_COMMAND = re.compile(r"\bcmd\s*=\s*read_input_integer_register\((\d+)\)")
+_TOKEN_CHECK = re.compile(r"read_input_integer_register\((\d+)\)\s*==\s*token\b")
+_TOKEN = re.compile(r"^\s*token\s*=\s*(\d+)\s*$", re.MULTILINE)
+_STEP = re.compile(r"norm\(q\[(\d)\]\s*-\s*target\[\d\]\)\s*>\s*([0-9.eE+-]+)")
+_SERVOJ = re.compile(r"servoj\(\s*\w+\s*,[^,]*,[^,]*,\s*([0-9.]+)\s*,\s*([0-9.]+)\s*,\s*([0-9.]+)\s*\)")
+_HEARTBEAT = re.compile(r"write_output_integer_register\((\d+),\s*beat\)")
 
 
 @dataclass(frozen=True)
@@ -52,29 +63,51 @@ class EmulatorPorts:
         return cls(0, 0, 0, 0)
 
 
+MAX_PENDING = 4  # input packages the emulator keeps for the coming periods (more: the oldest is lost)
+
+
 @dataclass
 class _TrackedState(ControllerState):
-    """Remembers which inputs each package updated: the watchdog counts updates, not values."""
+    """Input packages reach the arm one per control period, in order, as a controller reads them each
+    cycle (packages that arrived together because this process stalled are not merged into one jump),
+    and it remembers which inputs each package updated: the watchdog counts updates, not values."""
 
     updated: set[str] = field(default_factory=set)
+    pending: deque[dict[str, Value]] = field(default_factory=lambda: deque(maxlen=MAX_PENDING))
 
     def apply_inputs(self, values: Mapping[str, Value]) -> None:
-        super().apply_inputs(values)
-        self.updated.update(values)
+        self.pending.append(dict(values))
+
+    def take_package(self) -> None:
+        """This period's input package, if one came."""
+        if self.pending:
+            values = self.pending.popleft()
+            super().apply_inputs(values)
+            self.updated.update(values)
 
 
 def servo_layout(
     name: str, text: str, watchdog_register: int | None, watchdog_hz: float | None
 ) -> ServoProgram:
-    """The registers a servo program reads, from its URScript text."""
+    """What a servo program does, from its URScript text: registers, token, step limit, lookahead."""
     floats = sorted({int(m) for m in _FLOAT_REG.findall(text)})
     ints = sorted({int(m) for m in _INT_REG.findall(text)})
+    command = _COMMAND.search(text)
+    token_check, token = _TOKEN_CHECK.search(text), _TOKEN.search(text)
+    steps = {int(j): float(v) for j, v in _STEP.findall(text)}
+    servoj = _SERVOJ.search(text)
+    heartbeat = _HEARTBEAT.search(text)
     return ServoProgram(
         name,
         setpoint_register=floats[0] if floats else 24,
-        command_register=ints[0] if ints else 24,
+        command_register=int(command.group(1)) if command else ints[0] if ints else 24,
         watchdog_register=watchdog_register,
         watchdog_hz=watchdog_hz or 10.0,
+        token_register=int(token_check.group(1)) if token_check else None,
+        token=int(token.group(1)) if token and token_check else None,
+        max_step=tuple(steps[j] for j in range(6)) if set(steps) == set(range(6)) else None,
+        lookahead=float(servoj.group(2)) if servoj else 0.1,
+        heartbeat_register=int(heartbeat.group(1)) if heartbeat else None,
     )
 
 
@@ -86,8 +119,8 @@ class EmulatedController:
         self.state = _TrackedState()
         self.arm = EmulatedArm(np.asarray(q0, dtype=np.float64))
         self.dashboard_state = DashboardState()
-        self.programs = ProgramState()
-        self.rtde = RTDEServer(self.state, port=self.ports.rtde)
+        self.programs = ProgramState(remote_control=lambda: self.dashboard_state.remote_control)
+        self.rtde = RTDEServer(self.state, port=self.ports.rtde, driven=True)
         self.secondary = SecondaryServer(self.programs, port=self.ports.secondary)
         self.dashboard = DashboardServer(self.dashboard_state, port=self.ports.dashboard)
         self.gripper = GripperServer(port=self.ports.gripper)
@@ -127,6 +160,13 @@ class EmulatedController:
 
     # ------------------------------------------------------------------ faults
 
+    def set_speed_slider(self, fraction: float) -> None:
+        """Move the pendant's speed slider (0..1): the arm obeys it at once, RTDE reports it."""
+        if not 0.0 <= fraction <= 1.0:
+            raise ValueError(f"the speed slider goes from 0 to 1, got {fraction}")
+        self.arm.speed_slider = fraction
+        self.state.update(self.arm.outputs())
+
     def protective_stop(self) -> None:
         self.dashboard_state.protective_stop()
         self.arm.protective_stop()
@@ -160,6 +200,7 @@ class EmulatedController:
             arm.unlock_protective_stop()
         if arm.robot_mode != RobotMode.RUNNING and arm.program is not None:
             arm.stop_program(f"robot mode {dash.robot_mode}")
+        self.state.take_package()
         for name in self.state.updated:
             arm.input_updated(name)
         self.state.updated.clear()
@@ -169,11 +210,21 @@ class EmulatedController:
             self.programs.stop(arm.events[-1][1] if arm.events else "stopped")
             dash.program_state = "STOPPED"
         self.state.update(arm.outputs())
+        self.rtde.cycle()
 
     async def _run(self) -> None:
-        start = time.perf_counter()
-        ticks = 0
+        """Step every period of the wall clock, without catching up after a stall of this process.
+
+        A real controller never stalls; when the emulator's own event loop does (a busy test process),
+        its clock pauses with it instead of running the missed periods back to back: those would see
+        no RTDE input (the client is clocked by the output stream, which stalled too) and trip the
+        watchdog, or apply a backlog of set-points in one period. ``arm.time`` is controller time.
+        """
+        due = time.perf_counter()
         while True:
-            ticks += 1
             self.step(self.dt)
-            await asyncio.sleep(max(0.0, start + ticks * self.dt - time.perf_counter()))
+            due += self.dt
+            now = time.perf_counter()
+            if now - due > 2 * self.dt:  # stalled: resume from now, the missed periods never happened
+                due = now
+            await asyncio.sleep(max(0.0, due - now))

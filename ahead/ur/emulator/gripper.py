@@ -3,6 +3,11 @@
 :class:`GripperModel` advances only in :meth:`GripperModel.step`, so tests drive emulator time by hand
 and :class:`GripperServer` drives it from the wall clock (optionally faster, ``time_scale``). Replies
 are exactly the URCap's: ``ack`` (no newline) to SET, ``VAR n\\n`` to GET.
+
+Like a real 2F-85, a reset takes time: after ``SET ACT 0`` the gripper reports STA 0 only
+``RESET_S`` later, and an ``ACT 1`` sent before that is lost (the gripper never sees the rising edge
+and stays unactivated), which is why Robotiq's own scripts wait for STA 0 before activating.
+The server can also fall silent or drop its clients (fault injection for the driver's reconnect).
 """
 
 from __future__ import annotations
@@ -15,6 +20,7 @@ from ahead.ur.emulator.tcp import TcpServer
 from ahead.ur.robotiq import OPEN_WIDTH_M, parse_request, width_to_position
 
 ACTIVATION_S = 0.5
+RESET_S = 0.05  # ACT 0 -> STA 0
 # 2F-85 finger speed is 20-150 mm/s over SPE 0-255; POS has 255 counts over 85 mm.
 MIN_SPEED_M_S = 0.020
 MAX_SPEED_M_S = 0.150
@@ -41,6 +47,8 @@ class GripperModel:
     position: float = 0.0
     object_width_m: float | None = None
     activation_left_s: float = 0.0
+    reset_left_s: float = 0.0  # a reset (ACT 0) in progress: STA drops to 0 when it ends
+    activations: int = 0  # how often an activation started (tests count re-activations)
 
     @property
     def pos(self) -> int:
@@ -54,9 +62,15 @@ class GripperModel:
         value = min(max(value, 0), 255)
         if name == "ACT":
             if value == 0:
-                self.act, self.sta, self.gto, self.flt, self.activation_left_s = 0, 0, 0, 0, 0.0
+                if self.act == 1 or self.sta != 0:
+                    self.reset_left_s = RESET_S  # STA keeps its value until the reset is done
+                self.act, self.gto, self.activation_left_s = 0, 0, 0.0
             elif self.act == 0:
-                self.act, self.sta, self.activation_left_s = 1, 1, ACTIVATION_S
+                self.act = 1
+                if self.reset_left_s <= 0 and self.sta == 0:  # a finished reset: the rising edge counts
+                    self.sta, self.activation_left_s = 1, ACTIVATION_S
+                    self.activations += 1
+                # else: still resetting, the edge is lost and the gripper stays unactivated
         elif name == "GTO":
             self.gto = value
             if value and self.act == 0:
@@ -102,7 +116,12 @@ class GripperModel:
         """Advance emulator time by ``dt`` seconds."""
         if dt <= 0:
             return
-        if self.sta == 1:
+        if self.reset_left_s > 0:
+            self.reset_left_s -= dt
+            if self.reset_left_s <= 0:
+                self.sta, self.flt, self.obj, self.reset_left_s = 0, 0, 0, 0.0
+            return
+        if self.sta == 1 and self.act == 1:
             self.activation_left_s -= dt
             if self.activation_left_s <= 0:
                 self.sta, self.activation_left_s = 3, 0.0
@@ -156,7 +175,14 @@ class GripperServer(TcpServer):
         self.realtime = realtime
         self.rate_hz = rate_hz
         self.time_scale = time_scale
+        self.silent = False  # fault injection: read requests, answer none (a hung URCap)
         self._ticker: asyncio.Task[None] | None = None
+
+    async def disconnect_clients(self) -> None:
+        """Drop every client, as a restarted URCap or a pulled cable would."""
+        for writer in list(self._clients):
+            writer.transport.abort()
+        await asyncio.sleep(0)
 
     async def start(self) -> None:
         await super().start()
@@ -185,7 +211,7 @@ class GripperServer(TcpServer):
         try:
             while raw := await reader.readline():
                 line = raw.decode("ascii", "replace").strip()
-                if line:
+                if line and not self.silent:
                     writer.write(self.model.handle(line).encode("ascii"))
                     await writer.drain()
         except (ConnectionError, OSError):

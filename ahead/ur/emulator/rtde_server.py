@@ -367,8 +367,12 @@ class RTDEServer:
         port: int = DEFAULT_PORT,
         fieldbus_registers: Iterable[int] = (),
         max_frequency: float = MAX_FREQUENCY,
+        driven: bool = False,
     ) -> None:
         self.state = state if state is not None else ControllerState()
+        self.driven = driven  # data packages on cycle() (the controller's clock), not the wall clock
+        self.cycles = 0
+        self._cycled = asyncio.Event()
         self.host = host
         self._port = port
         self.max_frequency = max_frequency
@@ -445,8 +449,19 @@ class RTDEServer:
                 self._tasks.discard(task)
             log.info("RTDE emulator: session %d closed", session.id)
 
+    def cycle(self) -> None:
+        """One control cycle of the controller passed (``driven`` servers stream on these)."""
+        self.cycles += 1
+        self._cycled.set()
+        self._cycled.clear()
+
     async def _stream(self, session: RTDESession, writer: asyncio.StreamWriter, wake: asyncio.Event) -> None:
-        """Send data packages every output period, on a fixed schedule (no catch-up bursts)."""
+        """Send data packages every output period: on the controller's cycles when ``driven`` (as a
+        controller does: its outputs and its control cycle share one clock), else on a fixed schedule
+        of the wall clock (no catch-up bursts)."""
+        if self.driven:
+            await self._stream_on_cycles(session, writer, wake)
+            return
         loop = asyncio.get_running_loop()
         due = loop.time()
         while True:
@@ -466,3 +481,21 @@ class RTDEServer:
             due += period
             if due < now - period:
                 due = now
+
+    async def _stream_on_cycles(
+        self, session: RTDESession, writer: asyncio.StreamWriter, wake: asyncio.Event
+    ) -> None:
+        last = self.cycles
+        while True:
+            period = session.output_period
+            if period is None:
+                wake.clear()
+                await wake.wait()
+                last = self.cycles
+                continue
+            await self._cycled.wait()
+            if self.cycles - last >= max(1, round(period * self.max_frequency)):
+                last = self.cycles
+                session.emit_output()
+                writer.write(session.data_to_send())
+                await writer.drain()

@@ -3,8 +3,14 @@
 Not a URScript interpreter. A program is ``def name():`` ... ``end`` (blocks counted, so nested
 ``if``/``while`` ... ``end`` do not close it early); a new program replaces the running one, as on the
 controller. :class:`ProgramState` keeps the program's name, its ``rtde_set_watchdog`` and whether it
-servos, so the emulator's RTDE side can enforce the watchdog. The real interface also streams robot
-state packages to the client; this one does not.
+servos, so the emulator's RTDE side can enforce the watchdog. Like PolyScope 5 it
+
+* ignores a program, without a word, while the pendant is in Local control (``remote_control``);
+* compiles a program before it runs it (:mod:`ahead.ur.emulator.script_check`): a call of a function
+  e-series lacks (``servol``) is refused with a runtime exception message to every client;
+* tells every client when a program starts and stops (key messages), after a version message on connect.
+
+The real interface also streams robot state packages (10 Hz); this one does not.
 """
 
 from __future__ import annotations
@@ -15,7 +21,9 @@ import re
 from collections.abc import Callable
 from dataclasses import dataclass, field
 
+from ahead.ur.emulator.script_check import check
 from ahead.ur.emulator.tcp import TcpServer
+from ahead.ur.secondary import KEY, RUNTIME_EXCEPTION, RobotMessage, version_message
 
 _DEF = re.compile(r"^\s*(?:def|sec)\s+([A-Za-z_]\w*)\s*\(\s*\)\s*:\s*$")
 _OPENS = re.compile(r"^\s*(?:def|sec|thread|if|while|for)\b.*:\s*$")
@@ -81,6 +89,11 @@ class ProgramState:
     received: int = 0
     errors: list[str] = field(default_factory=list)
     listeners: list[Callable[[ProgramState], None]] = field(default_factory=list)
+    #: Whether the pendant is in Remote Control (the controller wires it to the dashboard's switch).
+    remote_control: Callable[[], bool] = field(default=lambda: True)
+    #: Who hears the robot messages (the server: every connected client).
+    message_listeners: list[Callable[[RobotMessage], None]] = field(default_factory=list)
+    ignored: int = 0  # programs dropped because the pendant was in Local control
     _pending: list[str] = field(default_factory=list, init=False, repr=False)
     _depth: int = field(default=0, init=False, repr=False)
 
@@ -124,13 +137,24 @@ class ProgramState:
                 self.load(text)
 
     def load(self, text: str) -> None:
+        if not self.remote_control():
+            self.ignored += 1  # e-series says nothing: only the dashboard tells why
+            self.errors.append("program ignored: the pendant is in Local control")
+            return
         try:
             parsed = parse_program(text)
         except ValueError as exc:
             self.errors.append(str(exc))
+            self._say(RobotMessage(RUNTIME_EXCEPTION, f"syntax_error_on_line:1:{exc}:", line=1, column=1))
+            return
+        refused = check(text)
+        if refused is not None:
+            self.errors.append(f"program {parsed.name} refused: {refused.text}")
+            self._say(RobotMessage(RUNTIME_EXCEPTION, refused.text, line=refused.line, column=refused.column))
             return
         self.program, self.running = parsed, True
         self.received += 1
+        self._say(RobotMessage(KEY, "PROGRAM_XXX_STARTED", title=parsed.name))
         self._notify()
 
     def stop(self, reason: str = "") -> None:
@@ -139,7 +163,12 @@ class ProgramState:
             self.running = False
             if reason:
                 self.errors.append(f"program {self.name} stopped: {reason}")
+            self._say(RobotMessage(KEY, "PROGRAM_XXX_STOPPED", title=self.name or ""))
             self._notify()
+
+    def _say(self, message: RobotMessage) -> None:
+        for listener in list(self.message_listeners):
+            listener(message)
 
     def _notify(self) -> None:
         for listener in list(self.listeners):
@@ -151,13 +180,28 @@ class SecondaryServer(TcpServer):
 
     what = "secondary"
 
-    def __init__(self, state: ProgramState | None = None, *, port: int = 30002) -> None:
+    def __init__(
+        self,
+        state: ProgramState | None = None,
+        *,
+        port: int = 30002,
+        version: tuple[int, int, int, int] = (5, 15, 0, 0),
+    ) -> None:
         super().__init__(port)
         self.state = state if state is not None else ProgramState()
+        self.version = version
+        self.state.message_listeners.append(self._broadcast)
+
+    def _broadcast(self, message: RobotMessage) -> None:
+        data = message.encode()
+        for writer in list(self._clients):
+            if not writer.is_closing():
+                writer.write(data)
 
     async def _serve(self, reader: asyncio.StreamReader, writer: asyncio.StreamWriter) -> None:
         self._clients.add(writer)
         try:
+            writer.write(version_message(*self.version))
             while raw := await reader.readline():
                 self.state.feed_line(raw.decode("utf-8", "replace").rstrip("\r\n"))
         except (ConnectionError, OSError):

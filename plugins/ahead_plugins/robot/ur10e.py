@@ -1,8 +1,9 @@
 """The ``ur10e`` robot: a real UR10e (or `ahead emulate ur10e`) over RTDE, with a Robotiq 2F-85.
 
-Start-up refuses unless the arm is powered, RUNNING, in NORMAL safety and in remote control
-(``ahead.ur.safety.preflight``). It then uploads the servo program (``ahead.ur.urscript``), which arms
-the RTDE watchdog, and runs a control loop at ``control_hz``: the motion layer (the same Ruckig and
+Start-up refuses unless the arm is powered, RUNNING, in NORMAL safety, in remote control and at full
+speed (speed slider 100 %: the plan is open-loop). It then uploads the servo program
+(``ahead.ur.urscript``, servoj only: e-series has no servol) with a fresh session token, which arms
+the RTDE watchdog (50 Hz), and runs a control loop at ``control_hz``: the motion layer (the same Ruckig and
 Pinocchio primitives as the simulator) turns goals into joint set-points, every set-point passes the
 safety guard (joint limits and speeds, workspace, TCP speed and acceleration) and is written to the
 input registers with the watchdog kick.
@@ -15,6 +16,13 @@ When things go wrong the arm holds and nothing resumes by itself:
 * a lost RTDE connection: the controller's watchdog stops the program within 1 / watchdog_hz; the
   driver reconnects with back-off, re-uploads the program and waits for a fresh goal;
 * a set-point the guard refuses: nothing is sent, the driver holds and logs why;
+* the speed slider (or the controller's speed scaling) drops below 100 %: the driver stops commanding
+  motion (the program holds its last target), reports ``hold`` and the reason in ``problem``, and
+  moves again only at full speed and on a fresh goal;
+* the gripper stops answering or drops its socket: reported in ``gripper_error``, reconnected with
+  back-off and re-activated;
+* an upload the controller ignores or refuses: the cause (Local control, a compile error, ...) with
+  its fix, in the log and in ``problem``;
 * the servo process dies: the controller's watchdog stops the program; the plugin reports the arm
   disconnected and takes no goal.
 
@@ -36,7 +44,7 @@ from collections import deque
 from typing import Any, Literal
 
 import numpy as np
-from pydantic import Field
+from pydantic import Field, field_validator, model_validator
 
 from ahead.control.robot_scene import RobotScene
 from ahead.errors import RobotError
@@ -63,11 +71,21 @@ class UR10eConfig(PluginConfig):
     gripper_port: int = 63352
     motion: MotionConfig = Field(default_factory=lambda: MotionConfig(control_hz=500.0))
     safety: SafetyLimits = Field(default_factory=SafetyLimits)
+    servo_mode: str = Field(default="servoj", description="how the program servos: servoj (joints) only")
     setpoint_register: int = Field(default=24, ge=24, le=42, description="six input double registers")
     command_register: int = Field(default=24, ge=24, le=47, description="int register: command + watchdog")
-    watchdog_hz: float = Field(default=10.0, gt=0, description="the program stops if not kicked this often")
+    token_register: int = Field(
+        default=25, ge=24, le=47, description="int register: the session token the program moves for"
+    )
+    watchdog_hz: float = Field(
+        default=50.0,
+        ge=10.0,
+        le=250.0,
+        description="the program stops when not kicked for 1/watchdog_hz s (50 Hz: 20 ms after a crash)",
+    )
     gain: float = Field(default=300, ge=100, le=2000, description="servoj gain")
     lookahead: float = Field(default=0.1, ge=0.03, le=0.2, description="servoj lookahead time, s")
+    gripper_timeout_s: float = Field(default=1.0, gt=0, description="a gripper request fails after this")
     gripper_force: int = Field(default=100, ge=0, le=255)
     gripper_speed: int = Field(default=200, ge=0, le=255)
     state_hz: float = Field(default=30.0, gt=0, le=500)
@@ -78,6 +96,28 @@ class UR10eConfig(PluginConfig):
         le=99,
         description="SCHED_FIFO priority of the servo process where the OS allows it (null: normal)",
     )
+
+    @field_validator("servo_mode")
+    @classmethod
+    def _servoj_only(cls, mode: str) -> str:
+        if mode == "servol":
+            raise ValueError(
+                "servo_mode 'servol' is not available: PolyScope 5 (e-series) has no servol function, so the "
+                "controller would refuse the program; remove robot.servo_mode or set it to servoj (AHEAD "
+                "plans in Cartesian space and servos joints)"
+            )
+        if mode != "servoj":
+            raise ValueError(f"servo_mode must be servoj, got {mode!r}")
+        return mode
+
+    @model_validator(mode="after")
+    def _registers_apart(self) -> UR10eConfig:
+        if self.token_register == self.command_register:
+            raise ValueError(
+                f"token_register and command_register are both {self.command_register}: give the session "
+                "token an int register of its own (24-47)"
+            )
+        return self
 
 
 class UR10eRobot(RobotPlugin):
@@ -93,6 +133,8 @@ class UR10eRobot(RobotPlugin):
         self.log: list[tuple[float, str, str]] = []  # (time, grasped|placed|..., id)
         self.periods_s: deque[float] = deque(maxlen=100_000)  # between set-points (bench/servo.py)
         self.watchdog_trips = 0  # the program stopped under the driver (bench/servo.py)
+        self.problem: str | None = None  # why the arm holds now (speed slider, ...), None when it does not
+        self.gripper_error: str | None = None  # the gripper's current failure, None when it answers
         self._fk = UR10eKinematics()
         self._snapshot: Any = None  # the servo process's latest ``Snapshot``
         self._process: Any = None
@@ -205,6 +247,8 @@ class UR10eRobot(RobotPlugin):
         self.periods_s.extend(snap.periods_s)
         self.log.extend(snap.events)
         self.watchdog_trips = snap.watchdog_trips
+        self.problem = snap.problem
+        self.gripper_error = snap.gripper_error
 
     def _lost(self) -> None:
         """The servo process is gone (it crashed or was killed): no more goals, report it."""

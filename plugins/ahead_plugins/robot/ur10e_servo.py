@@ -20,7 +20,7 @@ Logs go to the service through a queue (``logging.handlers.QueueHandler``), so t
 from __future__ import annotations
 
 import asyncio
-import contextlib
+import gc
 import logging
 import logging.handlers
 import multiprocessing.connection
@@ -39,6 +39,7 @@ from ahead.motion.arm import ArmMotion
 from ahead.motion.executor import GripperState
 from ahead.motion.kinematics import UR10eKinematics
 from ahead.ur.safety import SafetyMode, SetpointGuard, preflight
+from ahead.ur.urscript import STATUS_STEP_STOP
 
 if TYPE_CHECKING:
     import multiprocessing.queues
@@ -50,9 +51,22 @@ if TYPE_CHECKING:
 
 log = logging.getLogger("ahead_plugins.robot.ur10e")
 
-OUTPUTS = ("actual_q", "actual_TCP_pose", "robot_mode", "safety_mode", "runtime_state")
+HEARTBEAT_REGISTER = 24  # output int registers: the program's heartbeat, then its status
+STATUS = f"output_int_register_{HEARTBEAT_REGISTER + 1}"
+OUTPUTS = (
+    "actual_q",
+    "actual_TCP_pose",
+    "robot_mode",
+    "safety_mode",
+    "runtime_state",
+    "speed_scaling",
+    "target_speed_fraction",
+    STATUS,
+)
 PLAYING = 2
 MAX_PERIODS = 50_000  # set-point periods kept between polls (100 s at 500 Hz)
+FULL_SPEED = 0.99  # speed scaling reads 1.0 at 100 %; anything under this is a slowed arm
+START_S = 3.0  # the uploaded program plays within this, or the driver says why not
 
 
 @dataclass
@@ -66,6 +80,8 @@ class Snapshot:
     periods_s: list[float] = field(default_factory=list)
     events: list[tuple[float, str, str]] = field(default_factory=list)
     watchdog_trips: int = 0
+    problem: str | None = None  # why the arm holds (speed slider, ...)
+    gripper_error: str | None = None  # the gripper's current failure
 
 
 def run(
@@ -126,6 +142,10 @@ class Servo:
         self._periods: deque[float] = deque(maxlen=MAX_PERIODS)
         self._events_sent = 0
         self._trips = 0
+        self.token: int | None = None  # this session's token (a fresh one at every upload)
+        self._sent: np.ndarray | None = None  # the program's target: the last set-point it took
+        self.problem: str | None = None
+        self._gripper_error: str | None = None
 
     async def main(self) -> None:
         loop = asyncio.get_running_loop()
@@ -147,6 +167,7 @@ class Servo:
             await self._stop.wait()
         finally:
             self._stopping = True
+            await self._end_program()  # first: cancelling the loops may take longer than the watchdog
             for task in tasks:
                 task.cancel()
             # Bounded: on Python 3.11 asyncio.wait_for (inside the gripper client) can swallow a
@@ -189,6 +210,8 @@ class Servo:
             periods_s=list(self._periods),
             events=log_[self._events_sent :],
             watchdog_trips=self._trips,
+            problem=self.problem,
+            gripper_error=self._gripper_error,
         )
         self._events_sent = len(log_)
         self._periods.clear()
@@ -205,22 +228,32 @@ class Servo:
         self.setpoints: Recipe
         self.rtde, self.setpoints = await self._connect_rtde()
         problems = preflight(self._mode("robot_mode"), self._mode("safety_mode"), remote)
+        slow = self._slowed()
+        if slow is not None:
+            problems.append(f"{slow}: AHEAD plans open-loop and needs the full speed")
         if problems:
             await self.rtde.close()
             raise RobotError("the UR10e is not ready: " + "; ".join(problems))
-        self.gripper: RobotiqGripper = RobotiqGripper(cfg.host, cfg.gripper_port)
+        self.gripper: RobotiqGripper = RobotiqGripper(
+            cfg.host, cfg.gripper_port, timeout=cfg.gripper_timeout_s
+        )
         await self.gripper.connect()
         await self.gripper.activate()
         await self._upload()
 
+    async def _end_program(self) -> None:
+        """Send the stop command. A socket that is already gone is said, not raised: the watchdog stops
+        the program without it."""
+        try:
+            await self.rtde.send(self.setpoints, self._registers(None, command=2))
+        except (RobotError, OSError) as exc:
+            log.warning("ur10e: could not send the stop command (%s); the watchdog stops the program", exc)
+
     async def _shutdown(self) -> None:
-        """End the program and close the sockets; a socket already gone is nothing to report."""
-        with contextlib.suppress(RobotError, OSError):
-            await self.rtde.send(self.setpoints, self._registers(None, command=2))  # end the program
-        with contextlib.suppress(OSError):
-            await self.rtde.close()
-        with contextlib.suppress(RobotError, OSError):
-            await self.gripper.close()
+        """End the program and close the sockets."""
+        await self._end_program()
+        await self.rtde.close()
+        await self.gripper.close()
 
     # ------------------------------------------------------------------ connection
 
@@ -232,19 +265,32 @@ class Servo:
         await rtde.connect()
         await rtde.setup_outputs(list(OUTPUTS), frequency=cfg.motion.control_hz)
         names = [f"input_double_register_{cfg.setpoint_register + k}" for k in range(6)]
-        setpoints = await rtde.setup_inputs([*names, f"input_int_register_{cfg.command_register}"])
+        ints = [f"input_int_register_{cfg.command_register}", f"input_int_register_{cfg.token_register}"]
+        setpoints = await rtde.setup_inputs([*names, *ints])
         await rtde.start()
         self.outputs = dict(await rtde.receive(timeout=2.0))
         return rtde, setpoints
 
     async def _upload(self) -> None:
-        from ahead.ur.urscript import servo_program, upload_program
+        """Start a session: a fresh token, the program uploaded, and the arm holding where it is.
+
+        Refused with the cause and its fix: the pendant in Local control (asked of the dashboard first:
+        the controller ignores the program silently then), a program the controller does not compile
+        (its runtime exception on the secondary interface), or one that does not start in START_S.
+        """
+        from ahead.ur.secondary import SecondaryClient, not_started_reason, refused_reason
+        from ahead.ur.urscript import new_token, servo_program
 
         cfg = self.cfg
+        self.token = new_token(self.token)
         program = servo_program(
+            token=self.token,
             setpoint_register=cfg.setpoint_register,
             watchdog_register=cfg.command_register,
+            token_register=cfg.token_register,
+            heartbeat_register=HEARTBEAT_REGISTER,
             watchdog_hz=cfg.watchdog_hz,
+            mode=cfg.servo_mode,
             gain=cfg.gain,
             lookahead=cfg.lookahead,
             dt=1.0 / cfg.motion.control_hz,
@@ -252,30 +298,72 @@ class Servo:
         q = np.array(self._measured())
         # Kick the watchdog with a hold (command 0, set-points = where the arm is) before it is armed.
         await self.rtde.send(self.setpoints, self._registers(q, command=0))
-        await upload_program(program, host=cfg.host, port=cfg.secondary_port)
-        deadline = time.monotonic() + 3.0
-        while self.outputs.get("runtime_state") != PLAYING:
-            if time.monotonic() > deadline:
-                raise RobotError("the servo program did not start: check the pendant for an error popup")
-            await self.rtde.send(self.setpoints, self._registers(q, command=0))
-            self.outputs = dict(await self.rtde.receive(timeout=1.0))
+        # Build the motion layer now, while no program runs: once it plays, the watchdog allows 20 ms.
         if self.motion is None:
             self.motion = ArmMotion(self.cfg.motion, self.kin, q)
         else:
             self.motion.restart(q)  # from where the arm is, with no goal: motion needs a fresh one
         self.guard = SetpointGuard(self.cfg.safety, self.cfg.motion.dt, self.kin)
         self.guard.reset(q)
+        # What exists now lives for the whole session: keep it out of the cyclic collector, whose full
+        # passes over it take tens of ms (measured on 2 cores) and would outlast the watchdog.
+        gc.collect()
+        gc.freeze()
+        await self.rtde.send(self.setpoints, self._registers(q, command=0))
+        if not await self._remote():
+            raise RobotError(
+                "cannot start the servo program: the pendant is in Local control; switch it to Remote "
+                "Control (PolyScope's top-right icon) and AHEAD reconnects"
+            )
+        async with SecondaryClient(cfg.host, cfg.secondary_port) as secondary:
+            await secondary.send(program)
+            deadline = time.monotonic() + START_S
+            while self.outputs.get("runtime_state") != PLAYING:
+                refused = secondary.exceptions()
+                if refused:
+                    raise RobotError(refused_reason(refused[0]))
+                if time.monotonic() > deadline:
+                    why = await not_started_reason(cfg.host, cfg.dashboard_port)
+                    raise RobotError(f"the servo program did not start within {START_S:g} s: {why}")
+                await self.rtde.send(self.setpoints, self._registers(q, command=0))
+                self.outputs = dict(await self.rtde.receive(timeout=1.0))
+        self._sent = q
         self.status = "idle"
         self._controlled = True
         self._publish(q)
         log.info("ur10e: servo program playing; control loop at %.0f Hz", self.cfg.motion.control_hz)
+
+    async def _remote(self) -> bool:
+        from ahead.ur.dashboard import DashboardClient
+
+        async with DashboardClient(self.cfg.host, self.cfg.dashboard_port) as dash:
+            return await dash.is_in_remote_control()
+
+    def _slowed(self) -> str | None:
+        """What slows the arm below full speed (the speed slider, or the controller's scaling), or None."""
+        slider, scaling = self.outputs.get("target_speed_fraction"), self.outputs.get("speed_scaling")
+        if not isinstance(slider, float) or not isinstance(scaling, float):
+            raise RobotError("no speed_scaling / target_speed_fraction from the controller yet")
+        if slider < FULL_SPEED:
+            return (
+                f"the speed slider is at {100 * slider:.0f} %: set the speed slider to 100 % on the pendant"
+            )
+        if scaling < FULL_SPEED:
+            return (
+                f"the controller scales speed to {100 * scaling:.0f} % (reduced mode or a safety limit): "
+                "clear the reduced mode, or lower AHEAD's limits below the pendant's"
+            )
+        return None
 
     def _registers(self, q: Sequence[float] | np.ndarray | None, *, command: int) -> dict[str, Value]:
         """The input package: six set-points (``None``: where the arm is) and the command/watchdog kick."""
         cfg = self.cfg
         if q is None:
             q = self._measured()
-        values: dict[str, Value] = {f"input_int_register_{cfg.command_register}": command}
+        values: dict[str, Value] = {
+            f"input_int_register_{cfg.command_register}": command,
+            f"input_int_register_{cfg.token_register}": self.token or 0,
+        }
         values |= {f"input_double_register_{cfg.setpoint_register + k}": float(q[k]) for k in range(6)}
         return values
 
@@ -306,8 +394,7 @@ class Servo:
                 log.error(
                     "ur10e: %s; reconnecting in %.1f s (motion resumes only on a fresh goal)", exc, backoff
                 )
-                with contextlib.suppress(OSError):
-                    await self.rtde.close()
+                await self.rtde.close()
                 await asyncio.sleep(backoff)
                 backoff = min(2 * backoff, self.cfg.reconnect_s[1])
                 try:
@@ -316,8 +403,10 @@ class Servo:
                         mode = self.outputs["safety_mode"]
                         raise RobotError(f"safety mode {mode}: clear it on the pendant")
                     await self._upload()
+                    self.problem = None
                     backoff = self.cfg.reconnect_s[0]
                 except (RobotError, OSError) as again:
+                    self.problem = str(again)
                     log.error("ur10e: reconnect failed: %s", again)
 
     async def _servo(self) -> None:
@@ -333,36 +422,77 @@ class Servo:
                 raise RobotError(f"safety mode {self.outputs['safety_mode']} (protective stop?): holding")
             if self.outputs.get("runtime_state") != PLAYING:
                 self._trips += 1
+                if self.outputs.get(STATUS) == STATUS_STEP_STOP:
+                    raise RobotError(
+                        "the servo program stopped itself: a set-point stepped further than its max_step in "
+                        "one period (a stale or jumping set-point)"
+                    )
                 raise RobotError("the servo program stopped (watchdog or pendant)")
             motion = self.motion
             q = np.array(self._measured())
-            if motion is None or not self._controlled:
+            if motion is None or not self._controlled or self._sent is None:
+                self._publish(q)
+                continue
+            slow = self._slowed()
+            if slow is not None or self.problem is not None:
+                await self._hold_for_speed(motion, slow)
                 self._publish(q)
                 continue
             sp = motion.tick(q, self._gripper_state)
             try:
                 target = self.guard.check(sp.q)
             except RobotError as exc:
-                # Nothing is sent; the motion layer restarts from where the arm is, with no goal.
+                # Nothing is sent; the motion layer restarts from the program's target, with no goal.
                 log.error("ur10e: set-point refused: %s; holding until a fresh goal", exc)
-                motion.restart(q)
-                self.guard.reset(q)
-                await self.rtde.send(self.setpoints, self._registers(q, command=0))
+                self._hold(motion)
+                await self.rtde.send(self.setpoints, self._registers(self._sent, command=0))
                 self._publish(q)
                 continue
             await self.rtde.send(self.setpoints, self._registers(target, command=1))
+            self._sent = target
             self.status = sp.phase
             self._gripper_cmd = sp.gripper_width_m
             self._publish(q)
 
+    def _hold(self, motion: ArmMotion) -> None:
+        """Drop every goal and start over from the program's target (where the arm settles), so the
+        next set-point continues from it instead of stepping back to where the lagging arm is."""
+        assert self._sent is not None
+        motion.restart(self._sent)
+        self.guard.reset(self._sent)
+
+    async def _hold_for_speed(self, motion: ArmMotion, slow: str | None) -> None:
+        """The arm is slowed (speed slider, reduced mode): an open-loop plan would run ahead of it and
+        the arm would rush to catch up once the speed is back. Stop commanding motion, say so, and
+        wait for full speed and a fresh goal."""
+        assert self._sent is not None
+        if slow is not None and self.problem is None:
+            self.problem = slow
+            log.error("ur10e: %s; holding (no new motion until full speed and a fresh goal)", slow)
+            self._hold(motion)
+            self.status = "hold"
+        elif slow is None:
+            log.info("ur10e: back to full speed; the arm moves on a fresh goal")
+            self.problem = None
+            self.status = "idle"
+        await self.rtde.send(self.setpoints, self._registers(self._sent, command=0))
+
     async def _gripper_loop(self) -> None:
-        """Send the gripper its new command and read its state, every 20 ms. A failure is logged when
-        it starts and when it clears (not 50 times a second), and the motion layer keeps the last
-        state it had."""
+        """Send the gripper its new command and read its state, every 20 ms.
+
+        A failure is logged when it starts and whenever it changes (not 50 times a second), and
+        reported in the state (``gripper_error``) until the gripper answers again; the motion layer
+        keeps the last state it had. A lost connection (a timeout closes it) is re-opened with
+        back-off and the gripper re-activated, then the last command is sent again.
+        """
         sent: float | None = None
-        failing: str | None = None
+        backoff = self.cfg.reconnect_s[0]
         while not self._stopping:
             try:
+                if not self.gripper.connected:
+                    await self._gripper_reconnect()
+                    sent = None  # the gripper was reset: send the command again
+                    backoff = self.cfg.reconnect_s[0]
                 cmd = self._gripper_cmd
                 if cmd is not None and cmd != sent:
                     await self.gripper.move(
@@ -373,11 +503,22 @@ class Servo:
                     sent = cmd
                 status = await self.gripper.status()
                 self._gripper_state = GripperState(status.width_m, status.grasp_detected, status.moving)
-                if failing is not None:
+                if self._gripper_error is not None:
                     log.info("ur10e: the gripper answers again")
-                    failing = None
+                    self._gripper_error = None
             except RobotError as exc:
-                if str(exc) != failing:
-                    log.error("ur10e: gripper: %s (retrying every 20 ms)", exc)
-                    failing = str(exc)
+                if str(exc) != self._gripper_error:
+                    log.error("ur10e: gripper: %s", exc)
+                    self._gripper_error = str(exc)
+                if not self.gripper.connected:
+                    log.warning("ur10e: gripper: reconnecting in %.1f s", backoff)
+                    await asyncio.sleep(backoff)
+                    backoff = min(2 * backoff, self.cfg.reconnect_s[1])
+                    continue
             await asyncio.sleep(0.02)
+
+    async def _gripper_reconnect(self) -> None:
+        await self.gripper.close()
+        await self.gripper.connect()
+        await self.gripper.activate()
+        log.info("ur10e: gripper reconnected and re-activated")

@@ -1,0 +1,152 @@
+"""The `ur10e` driver against the honest emulator: what a real e-series controller and 2F-85 do that the
+driver must survive (servol, the speed slider, Local control, a gripper that drops, a crash of the
+servo process, registers left by an earlier session)."""
+
+from __future__ import annotations
+
+import os
+import re
+import signal
+from collections.abc import AsyncIterator
+from typing import Any
+
+import numpy as np
+import pytest
+from ahead_plugins.robot.ur10e import UR10eConfig, UR10eRobot
+
+from ahead.config import load_config
+from ahead.control.robot_scene import RobotScene
+from ahead.errors import ConfigError, RobotError
+from ahead.motion.goals import HoverGoal
+from ahead.synth.scenes import study_layout
+from ahead.ur.emulator.controller import EmulatedController, EmulatorPorts
+from ahead.ur.emulator.gripper import GripperModel
+from tests.polling import until
+
+GOAL = HoverGoal(np.array([0.8, -0.3, 0.05]))
+
+
+def _config(ur: EmulatedController, **extra: Any) -> UR10eConfig:
+    return UR10eConfig(
+        rtde_port=ur.rtde.port,
+        secondary_port=ur.secondary.port,
+        dashboard_port=ur.dashboard.port,
+        gripper_port=ur.gripper.port,
+        **({"reconnect_s": (0.05, 0.2)} | extra),
+    )
+
+
+def _scene() -> RobotScene:
+    return RobotScene.build(study_layout(), load_config(None, {}).calibration.build())
+
+
+@pytest.fixture
+async def ur() -> AsyncIterator[EmulatedController]:
+    async with EmulatedController(EmulatorPorts.ephemeral()) as controller:
+        yield controller
+
+
+@pytest.fixture
+async def robot(ur: EmulatedController) -> AsyncIterator[UR10eRobot]:
+    arm = UR10eRobot(_config(ur))
+    await arm.start(_scene())
+    try:
+        yield arm
+    finally:
+        await arm.stop()
+
+
+def _token(ur: EmulatedController) -> int:
+    match = re.search(r"^\s*token = (\d+)$", ur.programs.text, re.MULTILINE)
+    assert match is not None, "the uploaded program carries no session token"
+    return int(match.group(1))
+
+
+def test_servol_is_a_config_error_naming_the_field() -> None:
+    with pytest.raises(ConfigError, match=r"robot\.servo_mode: .*PolyScope 5 \(e-series\) has no servol"):
+        load_config(None, {"robot": {"type": "ur10e", "servo_mode": "servol"}})
+    assert load_config(None, {"robot": {"type": "ur10e"}}).robot_config().servo_mode == "servoj"  # type: ignore[attr-defined]
+
+
+async def test_the_driver_refuses_a_speed_slider_below_100(ur: EmulatedController) -> None:
+    ur.set_speed_slider(0.3)
+    arm = UR10eRobot(_config(ur))
+    with pytest.raises(RobotError, match=r"speed slider is at 30 %: set the speed slider to 100 %"):
+        await arm.start(_scene())
+    assert ur.programs.received == 0  # nothing was uploaded
+
+
+async def test_a_slowed_arm_holds_instead_of_rushing(ur: EmulatedController, robot: UR10eRobot) -> None:
+    start = ur.arm.q.copy()
+    robot.goal(GOAL)
+    await until(lambda: np.abs(ur.arm.q - start).max() > 0.02, "the arm to move")
+    ur.set_speed_slider(0.3)
+    await until(lambda: robot.status == "hold", "the driver to hold")
+    assert robot.problem is not None and "set the speed slider to 100 %" in robot.problem
+    # the program holds its last target: the arm settles there (at 30 %), it does not race on
+    await until(lambda: float(np.abs(ur.arm.qd).max()) < 1e-4, "the arm to stand still", timeout=5.0)
+    held = ur.arm.q.copy()
+    ur.set_speed_slider(1.0)
+    await until(lambda: robot.status == "idle" and robot.problem is None, "full speed to be seen")
+    n = len(robot.periods_s)
+    await until(lambda: len(robot.periods_s) >= n + 200, "200 set-point periods")
+    assert np.allclose(ur.arm.q, held, atol=1e-4)  # no catching up: motion waits for a fresh goal
+    robot.goal(GOAL)
+    await until(lambda: np.abs(ur.arm.q - held).max() > 1e-3, "a fresh goal to move it")
+
+
+async def test_an_upload_in_local_control_names_the_cause(ur: EmulatedController, robot: UR10eRobot) -> None:
+    ur.dashboard_state.set_remote(False)  # someone switched the pendant to Local
+    await ur.rtde.disconnect_clients()  # the driver reconnects and uploads again
+    await until(lambda: robot.problem is not None, "the driver to report why", timeout=3.0)
+    assert robot.problem is not None and "Local control" in robot.problem
+    assert "Remote Control" in robot.problem
+    ur.dashboard_state.set_remote(True)
+    await until(lambda: robot.status == "idle" and robot.problem is None, "the driver to recover")
+
+
+async def test_the_gripper_is_reconnected_and_reactivated(ur: EmulatedController, robot: UR10eRobot) -> None:
+    assert ur.gripper.model.activations == 1
+    ur.gripper.model = GripperModel()  # the gripper lost power: it comes back unactivated
+    await ur.gripper.disconnect_clients()  # and the URCap dropped its connection
+    await until(lambda: ur.gripper.model.sta == 3, "the driver to reconnect and re-activate")
+    assert ur.gripper.model.activations == 1
+    await until(lambda: robot.gripper_error is None, "the gripper error to clear")
+
+
+async def test_a_hung_gripper_is_reported_then_reconnected(ur: EmulatedController) -> None:
+    arm = UR10eRobot(_config(ur, gripper_timeout_s=0.2))
+    await arm.start(_scene())
+    try:
+        ur.gripper.silent = True
+        await until(lambda: arm.gripper_error is not None, "the timeout to be reported")
+        assert arm.gripper_error is not None and "no gripper reply" in arm.gripper_error
+        ur.gripper.silent = False
+        await until(lambda: arm.gripper_error is None, "a reconnect")
+    finally:
+        await arm.stop()
+
+
+async def test_sessions_start_in_hold_with_fresh_tokens(ur: EmulatedController, robot: UR10eRobot) -> None:
+    first = _token(ur)
+    assert ur.state.inputs["input_int_register_25"] == first  # the driver writes its own token
+    await ur.rtde.disconnect_clients()
+    await until(lambda: ur.programs.received == 2 and robot.status == "idle", "a second session")
+    second = _token(ur)
+    assert second != first
+    await until(lambda: ur.state.inputs.get("input_int_register_25") == second, "the new token")
+
+
+async def test_the_watchdog_stops_the_arm_soon_after_the_servo_process_dies(
+    ur: EmulatedController, robot: UR10eRobot
+) -> None:
+    robot.goal(GOAL)
+    start = ur.arm.q.copy()
+    await until(lambda: np.abs(ur.arm.q - start).max() > 0.02, "the arm to move")
+    killed_at = ur.arm.time
+    os.kill(robot._process.pid, signal.SIGKILL)
+    await until(lambda: ur.arm.program is None, "the watchdog")
+    stopped = next(t for t, what in reversed(ur.arm.events) if "watchdog" in what)
+    # 1 / 50 Hz after the last package, which left a few periods before the kill, checked each period
+    assert stopped - killed_at <= 0.020 + 0.010  # 10 Hz (the old default) took 0.1 s
+    await until(lambda: robot.status == "disconnected", "the plugin to report it")
