@@ -78,6 +78,11 @@ class MotionConfig(BaseModel):
     gripper_close_timeout_s: float = Field(1.5, gt=0)  # give up waiting for the gripper to stop
     release_drop_m: float = Field(0.015, ge=0)  # held box's bottom above the table when released
     settle_s: float = Field(0.15, ge=0)  # pause after the gripper stops
+    # The gripper closes or opens only once the measured arm is this close to the commanded joints:
+    # the set-points are planned open-loop, and a real arm's servo filter (UR servoj's lookahead) trails
+    # them, so without this the fingers could close a few centimetres above the box.
+    arrive_tol_rad: float = Field(0.005, gt=0)
+    arrive_timeout_s: float = Field(1.0, gt=0)  # then it goes ahead anyway (counted: stats arrive_timeout)
 
     @model_validator(mode="after")
     def _check(self) -> MotionConfig:
@@ -195,7 +200,15 @@ class MotionExecutor:
         self._holding_id: str | None = None
         self._held_above_bottom = 0.0
         self._events: list[tuple[float, str, str]] = []
-        self.stats: dict[str, int] = {"clamped": 0, "speed_clamped": 0, "ik_failed": 0, "gripper_timeout": 0}
+        self.stats: dict[str, int] = {
+            "clamped": 0,
+            "speed_clamped": 0,
+            "ik_failed": 0,
+            "gripper_timeout": 0,
+            "arrive_timeout": 0,
+        }
+        self._qm = self._q.copy()  # the latest measured joints
+        self._arrive_since: float | None = None  # when a gripper step began waiting for the arm
         self.last_clamp: str | None = None
         self.tracking_error = 0.0  # largest |measured - commanded| joint angle seen, rad
         self._lagging = False  # the joint speed limit held the last set-point back from the IK solution
@@ -236,6 +249,7 @@ class MotionExecutor:
 
     def _hold(self) -> None:
         self._pending_hover = None
+        self._arrive_since = None
         self._queue.clear()
         seq = self._seq
         if seq is not None and seq.steps and seq.steps[0].phase == "hover":
@@ -305,6 +319,8 @@ class MotionExecutor:
         while seq is not None and seq.steps:
             step = seq.steps[0]
             if not step.started:
+                if step.gripper is not None and step.target is None and not self._arrived():
+                    return
                 self._start_step(step)
             if not self._step_done(step, gripper):
                 return
@@ -329,6 +345,25 @@ class MotionExecutor:
             self._gripper_cmd = step.gripper
         if step.target is not None:
             self._move(step.target, step.speed)
+
+    def _arrived(self) -> bool:
+        """Whether the measured arm has caught up with the set-points (or waited arrive_timeout_s)."""
+        if self._arrive_since is None:
+            self._arrive_since = self.time
+        if float(np.max(np.abs(self._qm - self._q))) < self.config.arrive_tol_rad:
+            self._arrive_since = None
+            return True
+        if self.time - self._arrive_since >= self.config.arrive_timeout_s - 1e-9:
+            self.stats["arrive_timeout"] += 1
+            log.warning(
+                "the arm is %.4f rad from its set-point %.1f s after the move ended; working the "
+                "gripper anyway",
+                float(np.max(np.abs(self._qm - self._q))),
+                self.config.arrive_timeout_s,
+            )
+            self._arrive_since = None
+            return True
+        return False
 
     def _step_done(self, step: _Step, gripper: GripperState) -> bool:
         if step.target is not None and (self._route or self._lagging or not self._traj.at_target):
@@ -388,6 +423,7 @@ class MotionExecutor:
         """Advance one control period and return the set-point to send."""
         qm = np.asarray(q_measured, dtype=np.float64).reshape(6)
         self.tracking_error = max(self.tracking_error, float(np.max(np.abs(qm - self._q))))
+        self._qm = qm
         self._ticks += 1
         pose = self._traj.step()
         if self._traj.at_target and self._route:

@@ -302,6 +302,45 @@ def test_gripper_that_never_moves_times_out(kin: UR10eKinematics) -> None:
     assert [e[1] for e in rig.ex.events()] == ["grasp_failed"]
 
 
+def _close_under_lag(kin: UR10eKinematics, config: MotionConfig, tau: float = 0.1) -> tuple[float, float]:
+    """Grasp with an arm that trails its set-points (first-order lag, like a servo filter): the TCP
+    distance between measured and commanded arm, and the joint error, when the gripper is told to close."""
+    ex = MotionExecutor(config, kin, FRONT_HOME_Q)
+    gripper = FakeGripper({"box": BOX})
+    state = GripperState(CFG.gripper_open_m, False, False)
+    qm = ex.q
+    ex.goal(BOX)
+    for _ in range(6000):
+        sp = ex.tick(qm, state)
+        if sp.gripper_width_m < config.gripper_open_m:
+            tcp_gap = float(np.linalg.norm(kin.fk(qm)[0] - kin.fk(sp.q)[0]))
+            return tcp_gap, float(np.max(np.abs(qm - sp.q)))
+        qm = qm + (sp.q - qm) * (DT / tau)
+        state = gripper.step(sp.gripper_width_m, sp.tcp)
+    raise AssertionError("the gripper never closed")
+
+
+def test_the_gripper_waits_for_a_lagging_arm_to_arrive(kin: UR10eKinematics) -> None:
+    # tau 0.2 s: servoj's longest lookahead
+    tcp_gap, joint_gap = _close_under_lag(kin, CFG, tau=0.2)
+    assert joint_gap < CFG.arrive_tol_rad and tcp_gap < 0.004, (tcp_gap, joint_gap)
+    # without the wait (a tolerance that always passes) the fingers closed 2.3 cm short of the box
+    tcp_gap, _ = _close_under_lag(kin, CFG.model_copy(update={"arrive_tol_rad": 10.0}), tau=0.2)
+    assert tcp_gap > 0.015, tcp_gap
+
+
+def test_an_arm_that_never_arrives_is_given_up_on(kin: UR10eKinematics) -> None:
+    ex = MotionExecutor(CFG, kin, FRONT_HOME_Q)
+    ex.goal(BOX)
+    state = GripperState(CFG.gripper_open_m, False, False)
+    stuck = ex.q + 0.05  # the arm reports a pose it never leaves
+    ticks = 0
+    while ex.tick(stuck, state).gripper_width_m >= CFG.gripper_open_m:
+        ticks += 1
+        assert ticks < 5000
+    assert ex.stats["arrive_timeout"] == 1
+
+
 BACK_HOME_Q = np.array([0.0, -1.9, 1.9, -math.pi / 2, -math.pi / 2, 0.0])  # HOME_Q half a turn round
 
 
