@@ -9,10 +9,11 @@ process, as in service.
   controller time from the kill: when the watchdog stopped the program, and when every joint stood
   still (the emulator decelerates a stopped program at 10 rad/s^2, about a stopj);
 * ``hold``: the arm cruises at the speed under test, then a ``HoldGoal`` arrives (what a tracking loss or
-  a session end sends). Measured from the hold: TCP distance and the time until the TCP stays under
-  1 cm/s, with the emulator's servo lag (first-order, the program's lookahead as time constant).
+  a session end sends); the driver brakes with the program's brake command (``stopj(brake_acceleration)``,
+  past servoj's lookahead filter, which the emulator models as a first-order lag). Measured from the
+  hold, in controller time: TCP distance and the time until the TCP stays under 1 cm/s.
 
-    python bench/ur_stops.py [--runs 5] [--speeds 0.1 0.25 0.5] [--lookaheads 0.1 0.03]
+    python bench/ur_stops.py [--runs 5] [--speeds 0.1 0.25 0.5] [--lookaheads 0.1]
                              [--out bench/results/ur_stops.json]
 
 Targets (the hardening issue): the arm stops within 100 ms of a crash, with margin; within 0.15 s and
@@ -46,6 +47,7 @@ from ahead.motion.goals import HoldGoal, HoverGoal  # noqa: E402
 from ahead.motion.trajectory import CartesianLimits  # noqa: E402
 from ahead.synth.scenes import study_layout  # noqa: E402
 from ahead.ur.emulator.controller import EmulatedController, EmulatorPorts  # noqa: E402
+from ahead.ur.urscript import BRAKE_ACCELERATION  # noqa: E402
 
 STILL_M_S = 0.01
 FAR = np.array([0.75, -0.45, 0.05])  # a long hover move from the start pose
@@ -135,7 +137,7 @@ async def hold_run(speed: float, lookahead: float) -> dict[str, Any]:
             await _wait(lambda: _tcp_speed(ur) > 0.97 * speed, f"the arm to cruise at {speed} m/s")
             robot.goal(HoldGoal())
             held_at, index = ur.arm.time, len(ur.trace)
-            v_hold = _tcp_speed(ur)
+            v_hold, lead = _tcp_speed(ur), ur.trace[-1][2]
             await _wait(lambda: ur.trace[-1][0] > held_at + 1.5, "1.5 s of controller time")
         finally:
             await robot.stop()
@@ -149,6 +151,7 @@ async def hold_run(speed: float, lookahead: float) -> dict[str, Any]:
         "speed_m_s": speed,
         "lookahead_s": lookahead,
         "speed_at_hold_m_s": round(v_hold, 3),
+        "leading_joint_at_hold_rad_s": round(lead, 3),
         "stop_distance_m": round(float(np.linalg.norm(tcps[-1] - tcps[0])), 4),
         "stop_time_s": round(float(still_at - held_at), 3),
         "peak_speed_after_hold_m_s": round(float(speeds.max()), 3),
@@ -171,7 +174,11 @@ async def run(args: argparse.Namespace) -> dict[str, Any]:
             "arm_still_ms": _summary([r["arm_still_ms"] for r in runs]),
             "target_ms": 100.0,
         },
-        "hold": {"results": holds, "target": {"stop_distance_m": 0.03, "stop_time_s": 0.15}},
+        "hold": {
+            "brake": f"stopj({BRAKE_ACCELERATION:g} rad/s^2, leading joint)",
+            "results": holds,
+            "target": {"stop_distance_m": 0.03, "stop_time_s": 0.15},
+        },
     }
 
 
@@ -179,7 +186,7 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--runs", type=int, default=5)
     ap.add_argument("--speeds", type=float, nargs="+", default=[0.1, 0.25, 0.5])
-    ap.add_argument("--lookaheads", type=float, nargs="+", default=[0.1, 0.03])
+    ap.add_argument("--lookaheads", type=float, nargs="+", default=[0.1])
     ap.add_argument("--out", type=Path, default=ROOT / "bench" / "results" / "ur_stops.json")
     args = ap.parse_args()
     logging.basicConfig(level=logging.ERROR)

@@ -67,6 +67,12 @@ class ArmMotion:
         while not self._goals.empty():
             self._goals.get_nowait()
 
+    def resync(self, q: npt.ArrayLike) -> None:
+        """Go on from where the robot stopped a hold by itself, keeping what is held
+        (``MotionExecutor.resync``)."""
+        self.executor.resync(q)
+        self.setpoint = None
+
     def tick(self, q_measured: npt.ArrayLike, gripper: GripperState) -> Setpoint:
         """Apply the queued goals and advance one control period.
 

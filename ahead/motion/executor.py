@@ -260,6 +260,20 @@ class MotionExecutor:
             self._traj.stop()
             self._phase = "hold"
 
+    def resync(self, q: npt.ArrayLike) -> None:
+        """Go on from ``q``, at rest, after a hold that the robot carried out itself (a UR's ``stopj``
+        stops the arm short of or past the plan's braking): what is held, the gripper command, the
+        clock and the stats are kept. Only while holding with no sequence (where a hold leaves it)."""
+        if self._seq is not None or self._queue:
+            raise RobotError("resync only while holding with no grasp or place running or queued")
+        self._q = np.asarray(q, dtype=np.float64).reshape(6).copy()
+        pos, rot = self.kin.fk(self._q)
+        self._route.clear()
+        self._pending_hover = None
+        self._route_yaw = yaw_of(rot)
+        self._traj.reset(np.r_[pos, self._route_yaw])
+        self._lagging = False
+
     # -- sequences ---------------------------------------------------------------------------------
 
     def _next_sequence(self) -> None:

@@ -13,8 +13,17 @@ to them every control cycle (``servoj``: e-series has no ``servol``). It guards 
   UR10e's joint speeds over one period, with a margin for late packages); a bigger step stops the
   program (status -1 on the output register after the heartbeat) instead of jumping.
 
-Commands: 0 hold (keep the last target), 1 servo, 2 stop (exit). Registers 24-47 are the ones the
-controller leaves to external RTDE clients.
+Commands: 0 hold (keep the last target), 1 servo, 2 stop (exit), 3 brake. Registers 24-47 are the ones
+the controller leaves to external RTDE clients.
+
+The brake (3) is the controller's own stop, not a set-point: servoj filters every set-point through its
+lookahead, so braking set-points arrive late (a first-order lag of ``lookahead`` is ``speed x
+lookahead`` behind). On the first cycle of a brake the program calls ``stopj(brake_acceleration)``
+(blocking until the arm stands still; the leading joint decelerates at that rate and the others in
+proportion, so the arm stops on its path), then takes ``target = get_actual_joint_positions()``: the
+servoj calls that follow hold the arm where it stopped, and the next servo command's step check is
+against that target. While the command stays 3 nothing else happens; the status register reads 3 only
+once the stop is done. A brake needs no token: stopping is always allowed.
 """
 
 from __future__ import annotations
@@ -30,9 +39,17 @@ from ahead.ur.secondary import SECONDARY_PORT, SecondaryClient
 __all__ = ["SECONDARY_PORT", "max_steps", "new_token", "servo_program", "upload_program"]
 
 REGISTER_RANGE = range(24, 48)
-CMD_HOLD, CMD_SERVO, CMD_STOP = 0, 1, 2
+CMD_HOLD, CMD_SERVO, CMD_STOP, CMD_BRAKE = 0, 1, 2, 3
 STATUS_STEP_STOP = -1  # what the status register says after a too-big step stopped the program
 STEP_MARGIN = 3.0  # a step may be this many periods of full joint speed (two late packages)
+# stopj's deceleration of the leading joint, rad/s^2. At the primitives' 0.5 m/s TCP the leading joint
+# turns at most ~0.9 rad/s (0.55-0.95 m of TCP per rad on the workspace's moves), so it stops in
+# 0.9 / 12 = 75 ms over 0.5 m/s x 75 ms / 2 = 1.9 cm, a TCP deceleration of 7-11 m/s^2 (the simulator
+# stops at 10 m/s^2). Even a joint at its full 120 / 180 deg/s stops in 0.17 / 0.26 s. UR's script
+# manual uses 15 rad/s^2 for a joint stop (stop_conveyor_tracking) and UR's client library ur_rtde accepts
+# joint accelerations up to 40; a light payload (the 2F-85, 0.9 kg) leaves the joints' torque for it.
+BRAKE_ACCELERATION = 12.0
+BRAKE_ACCELERATION_RANGE = (1.0, 40.0)
 
 _NAME = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
 
@@ -87,6 +104,7 @@ def servo_program(
     lookahead: float = 0.1,
     dt: float = 0.002,
     max_step: Sequence[float] | None = None,
+    brake_acceleration: float = BRAKE_ACCELERATION,
     name: str = "ahead_servo",
 ) -> str:
     """The servo program as URScript text.
@@ -95,13 +113,15 @@ def servo_program(
       ``input_int_register_<token_register>`` holds it.
     - ``setpoint_register``: six input double registers from here (joint angles, rad).
     - ``watchdog_register``: the input int register the RTDE watchdog watches (``"stop"`` action);
-      ``command_register`` (default: the same register) carries 0 hold / 1 servo / 2 stop, so every
-      command AHEAD writes also kicks the watchdog.
+      ``command_register`` (default: the same register) carries 0 hold / 1 servo / 2 stop / 3 brake, so
+      every command AHEAD writes also kicks the watchdog.
     - ``heartbeat_register``: output int register counting control cycles (AHEAD sees the program live);
       the one after it is the status: the last command, or -1 after a too-big step stopped it.
     - ``gain`` 100-2000, ``lookahead`` 0.03-0.2 s, ``dt`` 0.002-0.1 s, as in
       ``servoj(q, a, v, t, lookahead_time, gain)`` (a and v are unused by servoj and sent as 0).
     - ``max_step``: per-joint limit on a set-point change (rad), default :func:`max_steps` of ``dt``.
+    - ``brake_acceleration``: the brake's ``stopj`` deceleration of the leading joint, 1-40 rad/s^2
+      (:data:`BRAKE_ACCELERATION`, why it is 12 there).
     - ``mode``: only ``"servoj"``; PolyScope 5 (e-series) has no ``servol``.
 
     The gripper is not commanded here: the Robotiq URCap's socket (63352) drives it, see ``ahead.ur.robotiq``.
@@ -129,23 +149,44 @@ def servo_program(
         raise ValueError(f"max_step must give six joint limits, got {len(steps)}")
     for j, s in enumerate(steps):
         _number(f"max_step[{j}]", s, 1e-6, 0.5)
+    low, high = BRAKE_ACCELERATION_RANGE
+    if not isinstance(brake_acceleration, int | float) or isinstance(brake_acceleration, bool):
+        raise ValueError(f"brake_acceleration must be a number of rad/s^2, got {brake_acceleration!r}")
+    if not (math.isfinite(brake_acceleration) and low <= brake_acceleration <= high):
+        raise ValueError(
+            f"brake_acceleration must be within {low:g}-{high:g} rad/s^2 (stopj's deceleration of the "
+            f"leading joint; {BRAKE_ACCELERATION:g} stops a 0.5 m/s TCP in about 2 cm), got "
+            f"{brake_acceleration!r}"
+        )
+    brake = float(brake_acceleration)
 
     reads = ", ".join(f"read_input_float_register({r + i})" for i in range(6))
     too_big = " or ".join(f"norm(q[{j}] - target[{j}]) > {_fmt(s)}" for j, s in enumerate(steps))
     lines = [
         f"def {name}():",
         "  # Generated by AHEAD (ahead.ur.urscript.servo_program). Commands on input_int_register_"
-        f"{c}: 0 hold, 1 servo, 2 stop; moves only while input_int_register_{k} == {token}.",
+        f"{c}: 0 hold, 1 servo, 2 stop, 3 brake; moves only while input_int_register_{k} == {token}.",
         f'  rtde_set_watchdog("input_int_register_{w}", {_fmt(hz)}, "stop")',
         f'  textmsg("AHEAD servo: watchdog on input_int_register_{w} at {_fmt(hz)} Hz")',
         f"  token = {token}",
         "  target = get_actual_joint_positions()",
         "  beat = 0",
         f"  why = {CMD_STOP}",
+        "  braked = False",
         f"  write_output_integer_register({h}, beat)",
         f"  write_output_integer_register({h + 1}, {CMD_HOLD})",
         "  while True:",
         f"    cmd = read_input_integer_register({c})",
+        f"    if cmd == {CMD_BRAKE}:",
+        "      if not braked:",
+        "        # the controller's own stop, past servoj's lookahead filter; then hold where it stopped",
+        f"        stopj({_fmt(brake)})",
+        "        target = get_actual_joint_positions()",
+        "        braked = True",
+        "      end",
+        "    else:",
+        "      braked = False",
+        "    end",
         f"    write_output_integer_register({h + 1}, cmd)",
         f"    if cmd == {CMD_STOP}:",
         "      break",

@@ -161,3 +161,75 @@ def test_a_step_over_max_step_stops_the_program() -> None:
     assert arm.program is None and arm.outputs()["output_int_register_25"] == -1
     assert "shoulder_lift" in arm.events[-1][1] and "max_step" in arm.events[-1][1]
     assert arm.q[1] == ur10e.HOME_Q[1]  # the jump was never taken
+
+
+BRAKING = ServoProgram(
+    "ahead_servo",
+    setpoint_register=24,
+    command_register=24,
+    watchdog_register=24,
+    token_register=25,
+    token=77,
+    max_step=(0.02,) * 6,
+    heartbeat_register=24,
+    brake_command=3,
+    brake_acceleration=12.0,
+)
+
+
+def _cruise(arm: EmulatedArm, rate: np.ndarray, periods: int) -> np.ndarray:
+    """Stream a joint ramp at ``rate`` rad/s (command 1) for ``periods``; the last set-point."""
+    goal = arm.target.copy()
+    for _ in range(periods):
+        goal = goal + rate * DT
+        arm.input_updated("input_int_register_24")
+        arm.step(DT, registers(goal, 1) | {"input_int_register_25": 77})
+    return goal
+
+
+def test_the_brake_is_stopj_past_the_servo_lag() -> None:
+    """Command 3: the leading joint decelerates at brake_acceleration from its actual speed, the others
+    in proportion (all stop together), the program blocked meanwhile; then it holds where it stopped."""
+    arm = EmulatedArm()
+    arm.play(BRAKING)
+    rate = np.array([0.8, -0.4, 0.2, 0.0, 0.0, 0.0])  # rad/s; the base leads
+    goal = _cruise(arm, rate, 500)
+    assert np.allclose(arm.qd, rate, atol=1e-3)  # cruising (and lagging the target by rate x 0.1 s)
+    assert goal[0] - arm.q[0] == pytest.approx(0.08, rel=0.05)
+    start, beats, status = arm.q.copy(), arm.beats, arm.status
+    speeds = []
+    for _ in range(60):  # 0.12 s of brake command
+        arm.input_updated("input_int_register_24")
+        arm.step(DT, registers(goal, 3) | {"input_int_register_25": 77})
+        speeds.append(arm.qd.copy())
+    stopped = next(i for i, qd in enumerate(speeds) if not qd.any())
+    assert (stopped + 1) * DT == pytest.approx(0.8 / 12.0, abs=DT)  # lead speed / a
+    ratios = [qd[1:3] / qd[0] for qd in speeds[:stopped]]
+    assert np.allclose(ratios, [-0.5, 0.25], atol=1e-3)  # synchronized: the path is kept
+    assert np.allclose(arm.q - start, rate * (0.8 / 12.0) / 2, atol=5e-4)  # each joint: v x T / 2
+    assert arm.q[0] < goal[0] - 0.05  # it did not run on to the lagged target: stopj bypasses servoj
+    assert np.array_equal(arm.target, arm.q) and arm.status == 3
+    assert arm.beats == beats + 60 - stopped and status == 1  # no heartbeat while blocked in stopj
+    held = arm.q.copy()
+    for _ in range(100):  # command 3 stays: no second stopj, the arm holds
+        arm.input_updated("input_int_register_24")
+        arm.step(DT, registers(goal, 3) | {"input_int_register_25": 77})
+    assert np.array_equal(arm.q, held)
+    assert sum("stopj(" in what for _, what in arm.events) == 1
+    # servo again from there: the step check is against where it stopped, so the old goal is refused
+    arm.step(DT, registers(held + 0.001, 1) | {"input_int_register_25": 77})
+    assert arm.program is not None and np.allclose(arm.target, held + 0.001)
+    arm.play(BRAKING)
+    arm.step(DT, registers(goal, 1) | {"input_int_register_25": 77})
+    assert arm.program is None and arm.status == -1  # a fresh program: the lagged goal is a jump
+
+
+def test_a_brake_on_a_still_arm_returns_at_once() -> None:
+    arm = EmulatedArm()
+    arm.play(BRAKING)
+    arm.step(DT, registers(arm.q, 3))
+    assert arm.status == 3 and arm.beats == 1 and np.array_equal(arm.target, ur10e.HOME_Q)
+    old = ServoProgram("ahead_servo", setpoint_register=24, command_register=24, watchdog_register=24)
+    arm.play(old)  # a program without a brake branch: 3 is just a hold of its last target
+    arm.step(DT, registers(arm.q + 0.01, 3))
+    assert not any("stopj" in what for _, what in arm.events[-1:]) and arm.beats == 1

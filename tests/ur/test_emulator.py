@@ -179,7 +179,8 @@ async def test_a_function_e_series_lacks_is_refused_on_secondary(ur: EmulatedCon
         await secondary.send(program)
         await until(lambda: bool(secondary.exceptions()), "the controller's runtime exception")
         [refused] = secondary.exceptions()
-    assert refused.text == "compile_error_name_not_found:servol:" and refused.line == 25
+    servol_line = next(n for n, line in enumerate(program.splitlines(), start=1) if "servol(" in line)
+    assert refused.text == "compile_error_name_not_found:servol:" and refused.line == servol_line
     assert "'servol' is not a URScript function" in refused_reason(refused)
     assert ur.arm.program is None and ur.programs.received == 0
 

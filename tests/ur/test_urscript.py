@@ -8,9 +8,17 @@ import pytest
 
 from ahead.errors import RobotError
 from ahead.motion import ur10e
+from ahead.ur.emulator.controller import servo_layout
 from ahead.ur.emulator.script_check import check
 from ahead.ur.emulator.secondary import ProgramState, SecondaryServer, parse_program
-from ahead.ur.urscript import max_steps, new_token, servo_program, upload_program
+from ahead.ur.urscript import (
+    BRAKE_ACCELERATION,
+    CMD_BRAKE,
+    max_steps,
+    new_token,
+    servo_program,
+    upload_program,
+)
 from tests.polling import until
 
 TOKEN = 4242
@@ -40,6 +48,35 @@ def test_program_shape_and_registers() -> None:
     assert "if cmd == 1 and read_input_integer_register(25) == token:" in text
     assert "norm(q[0] - target[0]) > 0.012566" in text and "norm(q[5] - target[5]) > 0.01885" in text
     assert check(text) is None  # every function it calls is an e-series one
+
+
+def test_the_brake_branch_calls_stopj_once_then_holds_where_the_arm_stopped() -> None:
+    text = servo_program(token=TOKEN, brake_acceleration=9.5)
+    code = _code(text)
+    loop = code.index("  while True:")
+    brake = code.index(f"    if cmd == {CMD_BRAKE}:")
+    # first thing in the loop after reading the command, before the status and the servo branch
+    assert code[loop + 1] == "    cmd = read_input_integer_register(24)" and brake == loop + 2
+    assert code[brake : brake + 9] == [
+        "    if cmd == 3:",
+        "      if not braked:",
+        "        stopj(9.5)",
+        "        target = get_actual_joint_positions()",
+        "        braked = True",
+        "      end",
+        "    else:",
+        "      braked = False",
+        "    end",
+    ]
+    assert code.index("    write_output_integer_register(25, cmd)") == brake + 9  # status 3: stop done
+    assert code.index("  braked = False") < loop
+    # the token and step checks are the servo branch's, untouched by the brake
+    servo = code.index("    if cmd == 1 and read_input_integer_register(25) == token:")
+    assert servo > brake + 9 and "norm(q[0] - target[0]) > 0.012566" in code[servo + 2]
+    assert check(text) is None  # stopj and get_actual_joint_positions are e-series built-ins
+    layout = servo_layout("ahead_servo", text, 24, 50.0)
+    assert (layout.brake_command, layout.brake_acceleration) == (CMD_BRAKE, 9.5)
+    assert f"stopj({BRAKE_ACCELERATION})" in servo_program(token=TOKEN)
 
 
 def test_step_limit_is_the_joint_speed_over_a_period_with_margin() -> None:
@@ -105,6 +142,10 @@ def test_servol_is_refused_naming_e_series() -> None:
         ({"token_register": 24}, "token_register"),
         ({"max_step": (0.1,) * 5}, "max_step"),
         ({"max_step": (0.0,) * 6}, "max_step"),
+        ({"brake_acceleration": 0.5}, "brake_acceleration must be within 1-40 rad/s"),
+        ({"brake_acceleration": 41}, "brake_acceleration"),
+        ({"brake_acceleration": float("inf")}, "brake_acceleration"),
+        ({"brake_acceleration": "12"}, "brake_acceleration"),
     ],
 )
 def test_bad_arguments_are_named(kwargs: dict[str, object], argument: str) -> None:

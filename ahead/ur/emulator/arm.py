@@ -12,6 +12,11 @@ fails the way the real one fails:
 * the joints lag the target, as servoj's lookahead smooths it: a first-order lag with the program's
   lookahead time as time constant (a pessimistic stand-in for UR's unpublished filter), so a moving
   target is followed ``speed x lookahead`` behind and the arm settles after the target stops;
+* the brake command (3, when the program has one) is ``stopj(a)``, past the servo lag: the leading joint
+  (the fastest) decelerates from its actual speed at ``a`` and the others in proportion, so all stop
+  together on the path they were on (UR's script manual: "a: joint acceleration (of leading axis)").
+  The program is blocked in ``stopj`` meanwhile (no heartbeat, no status, no command read); then its
+  target is where the arm stopped and the status reads 3;
 * the speed slider (``speed_slider``, RTDE ``target_speed_fraction`` and ``speed_scaling``) slows the
   controller's time: at 30 % the joints move at 30 % of their speed and fall behind an open-loop
   stream of set-points;
@@ -63,6 +68,8 @@ class ServoProgram:
     max_step: tuple[float, ...] | None = None  # rad per joint between two accepted set-points
     lookahead: float = 0.1  # servoj lookahead_time, s: the lag's time constant
     heartbeat_register: int | None = None  # output_int_register_N counts cycles, N+1 is the status
+    brake_command: int | None = None  # the command that calls stopj(brake_acceleration) (None: no brake)
+    brake_acceleration: float = 0.0  # rad/s^2 of the leading joint
 
 
 @dataclass
@@ -85,6 +92,10 @@ class EmulatedArm:
         self.beats = 0
         self._last_heartbeat: int | None = None
         self.status = 0  # what the program writes after its heartbeat: last command, or -1 (step stop)
+        # a stopj under way: the joints' velocities per unit of the leading joint's, and the leading
+        # joint's speed in controller time (the slider scales it to real time)
+        self._brake: tuple[FloatArray, float] | None = None
+        self._braked = False  # the program's ``braked``: stopj is done and the command is still 3
 
     @property
     def speed_scaling(self) -> float:
@@ -105,6 +116,7 @@ class EmulatedArm:
         self._started = self.time
         self.target = self.q.copy()
         self.beats, self.status = 0, 0
+        self._brake, self._braked = None, False
         self._last_heartbeat = program.heartbeat_register
         self._event(f"program {program.name} playing")
         return True
@@ -115,6 +127,7 @@ class EmulatedArm:
         self.program = None
         self.runtime_state = RuntimeState.STOPPED
         self.target = self.q.copy()
+        self._brake, self._braked = None, False
 
     def protective_stop(self) -> None:
         """Injected fault: halt at once, like the real safety system."""
@@ -142,32 +155,76 @@ class EmulatedArm:
         if program is not None:
             self._watchdog(program)
         program = self.program
-        if program is not None:
-            command = inputs.get(f"input_int_register_{program.command_register}", 0)
-            self.status = command if isinstance(command, int) else 0
-            if command == 1 and self._token_ok(program, inputs):
-                values = [
-                    inputs.get(f"input_double_register_{program.setpoint_register + k}") for k in range(6)
-                ]
-                if all(isinstance(v, float | int) for v in values):
-                    self._servo_to(program, np.array(values, dtype=np.float64))
-            elif command == 2:
-                self.stop_program("stop command")
-            # 0 (or anything else): the program keeps servoing to the last target, as the URScript does
-            if self.program is not None:
-                self.beats += 1
+        if program is not None and self._brake is None:  # (blocked in stopj: the script reads nothing)
+            self._cycle(program, inputs)
         if self.safety_mode != SafetyMode.NORMAL:
             self.qd[:] = 0.0
             return
         if self.program is None:  # decelerate to rest, as stopj does
             speed = np.maximum(np.abs(self.qd) - STOP_DECELERATION * dt, 0.0)
             self.qd = np.sign(self.qd) * speed
+        elif self._brake is not None:
+            self._braking(self.program, dt)
+            return
         else:
             scaled = dt * self.speed_scaling  # the controller's time runs at the slider's fraction
             follow = 1.0 - math.exp(-scaled / max(self.program.lookahead, 1e-6))
             limit = _SPEED * self.speed_scaling
             self.qd = np.clip((self.target - self.q) * follow / dt, -limit, limit)
         self.q = np.clip(self.q + self.qd * dt, _LOWER, _UPPER)
+
+    def _cycle(self, program: ServoProgram, inputs: Mapping[str, object]) -> None:
+        """One pass of the program's loop, as the URScript runs it."""
+        command = inputs.get(f"input_int_register_{program.command_register}", 0)
+        if program.brake_command is not None and command == program.brake_command:
+            if not self._braked:
+                self._start_brake(program)
+                if self._brake is not None:
+                    return  # blocked in stopj until the arm stands still
+        else:
+            self._braked = False
+        self.status = command if isinstance(command, int) else 0
+        if command == 1 and self._token_ok(program, inputs):
+            values = [inputs.get(f"input_double_register_{program.setpoint_register + k}") for k in range(6)]
+            if all(isinstance(v, float | int) for v in values):
+                self._servo_to(program, np.array(values, dtype=np.float64))
+        elif command == 2:
+            self.stop_program("stop command")
+        # 0, 3 (or anything else): the program keeps servoing to the last target, as the URScript does
+        if self.program is not None:
+            self.beats += 1
+
+    def _start_brake(self, program: ServoProgram) -> None:
+        lead = float(np.abs(self.qd).max())
+        scale = self.speed_scaling
+        self._event(f"stopj({program.brake_acceleration:g}) from a leading joint speed of {lead:.3f} rad/s")
+        if lead == 0.0 or scale == 0.0:  # already still: stopj returns at once
+            self._brake_done()
+        else:
+            self._brake = (self.qd / lead, lead / scale)
+
+    def _braking(self, program: ServoProgram, dt: float) -> None:
+        """One period of stopj: the leading joint loses ``a`` per second of controller time, which runs
+        at the slider's fraction (its real-time deceleration is ``a x slider^2``); all joints in step."""
+        assert self._brake is not None
+        per_lead, lead = self._brake
+        scale = self.speed_scaling
+        lead = max(lead - program.brake_acceleration * dt * scale, 0.0)
+        qd = per_lead * lead * scale
+        self.q = np.clip(self.q + 0.5 * (self.qd + qd) * dt, _LOWER, _UPPER)
+        self.qd = qd
+        self._brake = (per_lead, lead)
+        if lead == 0.0:
+            self.qd = np.zeros(6)
+            self._brake_done()
+            self.status = program.brake_command or 0  # the rest of that loop pass: status, servoj, beat
+            self.beats += 1
+
+    def _brake_done(self) -> None:
+        """stopj returned: ``target = get_actual_joint_positions()``; the arm holds there."""
+        self._brake, self._braked = None, True
+        self.target = self.q.copy()
+        self._event("stopj done: holding where the arm stopped")
 
     def _token_ok(self, program: ServoProgram, inputs: Mapping[str, object]) -> bool:
         if program.token_register is None:

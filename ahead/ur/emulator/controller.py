@@ -6,7 +6,7 @@ The parts share state the way the real controller's do:
 * a URScript program sent to the secondary interface starts at once (as on the real controller) if
   the pendant is in Remote Control (``dashboard_state.set_remote``), it compiles against e-series
   URScript and the arm may move; its register layout (set-points, command, token, watchdog, step
-  limit, lookahead) is read from its text;
+  limit, lookahead, the brake's stopj) is read from its text;
 * the speed slider (:meth:`EmulatedController.set_speed_slider`) scales the arm's motion and shows as
   ``speed_scaling`` / ``target_speed_fraction`` on RTDE;
 * the arm follows it from the RTDE input registers, and its joints, TCP, modes and runtime state are
@@ -48,6 +48,11 @@ _TOKEN = re.compile(r"^\s*token\s*=\s*(\d+)\s*$", re.MULTILINE)
 _STEP = re.compile(r"norm\(q\[(\d)\]\s*-\s*target\[\d\]\)\s*>\s*([0-9.eE+-]+)")
 _SERVOJ = re.compile(r"servoj\(\s*\w+\s*,[^,]*,[^,]*,\s*([0-9.]+)\s*,\s*([0-9.]+)\s*,\s*([0-9.]+)\s*\)")
 _HEARTBEAT = re.compile(r"write_output_integer_register\((\d+),\s*beat\)")
+# the brake branch: ``if cmd == N:`` whose first statement (after ``if not braked:``) is ``stopj(a)``
+_BRAKE = re.compile(
+    r"^\s*if cmd == (\d+):\s*\n\s*if not braked:\s*\n(?:\s*#.*\n)*\s*stopj\(\s*([0-9.eE+-]+)\s*\)",
+    re.MULTILINE,
+)
 
 
 @dataclass(frozen=True)
@@ -89,7 +94,7 @@ class _TrackedState(ControllerState):
 def servo_layout(
     name: str, text: str, watchdog_register: int | None, watchdog_hz: float | None
 ) -> ServoProgram:
-    """What a servo program does, from its URScript text: registers, token, step limit, lookahead."""
+    """What a servo program does, from its URScript text: registers, token, step limit, lookahead, brake."""
     floats = sorted({int(m) for m in _FLOAT_REG.findall(text)})
     ints = sorted({int(m) for m in _INT_REG.findall(text)})
     command = _COMMAND.search(text)
@@ -97,6 +102,7 @@ def servo_layout(
     steps = {int(j): float(v) for j, v in _STEP.findall(text)}
     servoj = _SERVOJ.search(text)
     heartbeat = _HEARTBEAT.search(text)
+    brake = _BRAKE.search(text)
     return ServoProgram(
         name,
         setpoint_register=floats[0] if floats else 24,
@@ -108,6 +114,8 @@ def servo_layout(
         max_step=tuple(steps[j] for j in range(6)) if set(steps) == set(range(6)) else None,
         lookahead=float(servoj.group(2)) if servoj else 0.1,
         heartbeat_register=int(heartbeat.group(1)) if heartbeat else None,
+        brake_command=int(brake.group(1)) if brake else None,
+        brake_acceleration=float(brake.group(2)) if brake else 0.0,
     )
 
 

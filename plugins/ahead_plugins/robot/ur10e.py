@@ -15,10 +15,13 @@ When things go wrong the arm holds and nothing resumes by itself:
   a reconnect and a fresh goal;
 * a lost RTDE connection: the controller's watchdog stops the program within 1 / watchdog_hz; the
   driver reconnects with back-off, re-uploads the program and waits for a fresh goal;
+* a hold (``HoldGoal``: tracking lost, headset stale, session ended) while the arm moves: the program
+  brakes with the controller's ``stopj`` (command 3), not with set-points that servoj's lookahead
+  would delay, and holds where the arm stopped; a fresh goal moves on from the measured joints;
 * a set-point the guard refuses: nothing is sent, the driver holds and logs why;
-* the speed slider (or the controller's speed scaling) drops below 100 %: the driver stops commanding
-  motion (the program holds its last target), reports ``hold`` and the reason in ``problem``, and
-  moves again only at full speed and on a fresh goal;
+* the speed slider (or the controller's speed scaling) drops below 100 %: the driver brakes (command
+  3), reports ``hold`` and the reason in ``problem``, and moves again only at full speed and on a
+  fresh goal;
 * the gripper stops answering or drops its socket: reported in ``gripper_error``, reconnected with
   back-off and re-activated;
 * an upload the controller ignores or refuses: the cause (Local control, a compile error, ...) with
@@ -54,6 +57,7 @@ from ahead.motion.goals import Goal
 from ahead.motion.kinematics import UR10eKinematics
 from ahead.plugins import PluginConfig, RobotPlugin
 from ahead.ur.safety import SafetyLimits
+from ahead.ur.urscript import BRAKE_ACCELERATION, BRAKE_ACCELERATION_RANGE
 
 log = logging.getLogger(__name__)
 
@@ -85,6 +89,12 @@ class UR10eConfig(PluginConfig):
     )
     gain: float = Field(default=300, ge=100, le=2000, description="servoj gain")
     lookahead: float = Field(default=0.1, ge=0.03, le=0.2, description="servoj lookahead time, s")
+    brake_acceleration: float = Field(
+        default=BRAKE_ACCELERATION,
+        ge=BRAKE_ACCELERATION_RANGE[0],
+        le=BRAKE_ACCELERATION_RANGE[1],
+        description="a hold's stopj: deceleration of the leading joint, rad/s^2 (12: 0.5 m/s stops in ~2 cm)",
+    )
     gripper_timeout_s: float = Field(default=1.0, gt=0, description="a gripper request fails after this")
     gripper_force: int = Field(default=100, ge=0, le=255)
     gripper_speed: int = Field(default=200, ge=0, le=255)

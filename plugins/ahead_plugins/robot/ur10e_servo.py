@@ -15,6 +15,15 @@ and miss its watchdog (measured: a 5 s busy spell in the service tripped it). Wi
 the pipe never holds more than one snapshot, so the loop never waits on the service.
 
 Logs go to the service through a queue (``logging.handlers.QueueHandler``), so they appear in its log.
+
+Holds brake with the controller's own stop (the program's command 3, ``stopj``), never with braking
+set-points: servoj's lookahead filter delays every set-point, and the arm ran on by ``speed x
+lookahead`` (measured on the emulator: 7.3 cm at 0.5 m/s, bench/ur_stops.py). A hold of the motion
+layer while it moves (a ``HoldGoal``, a goal it cannot reach) and the speed slider's hold write command
+3 every period (it kicks the watchdog) until a fresh goal; goals that come meanwhile wait until the
+program says the stop is done (status 3) and the arm stands still, then the motion layer goes on from
+the measured joints (the arm is not where the last set-point was), so the first set-point is within
+the program's step limit of the target the program took where the arm stopped.
 """
 
 from __future__ import annotations
@@ -37,9 +46,10 @@ from ahead.errors import RobotError
 from ahead.motion import ur10e
 from ahead.motion.arm import ArmMotion
 from ahead.motion.executor import GripperState
+from ahead.motion.goals import Goal, HoldGoal
 from ahead.motion.kinematics import UR10eKinematics
 from ahead.ur.safety import SafetyMode, SetpointGuard, preflight
-from ahead.ur.urscript import STATUS_STEP_STOP
+from ahead.ur.urscript import CMD_BRAKE, CMD_HOLD, CMD_SERVO, CMD_STOP, STATUS_STEP_STOP
 
 if TYPE_CHECKING:
     import multiprocessing.queues
@@ -55,6 +65,7 @@ HEARTBEAT_REGISTER = 24  # output int registers: the program's heartbeat, then i
 STATUS = f"output_int_register_{HEARTBEAT_REGISTER + 1}"
 OUTPUTS = (
     "actual_q",
+    "actual_qd",  # a brake is done when the arm stands still (and the program's status reads 3)
     "actual_TCP_pose",
     "robot_mode",
     "safety_mode",
@@ -67,6 +78,7 @@ PLAYING = 2
 MAX_PERIODS = 50_000  # set-point periods kept between polls (100 s at 500 Hz)
 FULL_SPEED = 0.99  # speed scaling reads 1.0 at 100 %; anything under this is a slowed arm
 START_S = 3.0  # the uploaded program plays within this, or the driver says why not
+STILL_RAD_S = 0.01  # every joint slower than this: the arm stands still after a brake
 
 
 @dataclass
@@ -146,6 +158,8 @@ class Servo:
         self._sent: np.ndarray | None = None  # the program's target: the last set-point it took
         self.problem: str | None = None
         self._gripper_error: str | None = None
+        self._braking = False  # command 3 goes out until a fresh goal resumes motion
+        self._pending: list[Goal] = []  # goals that came while braking
 
     async def main(self) -> None:
         loop = asyncio.get_running_loop()
@@ -183,6 +197,8 @@ class Servo:
                 if message[0] == "goal":
                     if self.motion is None or not self._controlled:
                         log.warning("ur10e: goal ignored: the arm is not under control (%s)", self.status)
+                    elif self._braking:
+                        self._pending.append(message[1])  # applied once the brake is done
                     else:
                         self.motion.goal(message[1])
                 elif message[0] == "poll":
@@ -245,7 +261,7 @@ class Servo:
         """Send the stop command. A socket that is already gone is said, not raised: the watchdog stops
         the program without it."""
         try:
-            await self.rtde.send(self.setpoints, self._registers(None, command=2))
+            await self.rtde.send(self.setpoints, self._registers(None, command=CMD_STOP))
         except (RobotError, OSError) as exc:
             log.warning("ur10e: could not send the stop command (%s); the watchdog stops the program", exc)
 
@@ -294,10 +310,11 @@ class Servo:
             gain=cfg.gain,
             lookahead=cfg.lookahead,
             dt=1.0 / cfg.motion.control_hz,
+            brake_acceleration=cfg.brake_acceleration,
         )
         q = np.array(self._measured())
         # Kick the watchdog with a hold (command 0, set-points = where the arm is) before it is armed.
-        await self.rtde.send(self.setpoints, self._registers(q, command=0))
+        await self.rtde.send(self.setpoints, self._registers(q, command=CMD_HOLD))
         # Build the motion layer now, while no program runs: once it plays, the watchdog allows 20 ms.
         if self.motion is None:
             self.motion = ArmMotion(self.cfg.motion, self.kin, q)
@@ -309,7 +326,7 @@ class Servo:
         # passes over it take tens of ms (measured on 2 cores) and would outlast the watchdog.
         gc.collect()
         gc.freeze()
-        await self.rtde.send(self.setpoints, self._registers(q, command=0))
+        await self.rtde.send(self.setpoints, self._registers(q, command=CMD_HOLD))
         if not await self._remote():
             raise RobotError(
                 "cannot start the servo program: the pendant is in Local control; switch it to Remote "
@@ -325,9 +342,11 @@ class Servo:
                 if time.monotonic() > deadline:
                     why = await not_started_reason(cfg.host, cfg.dashboard_port)
                     raise RobotError(f"the servo program did not start within {START_S:g} s: {why}")
-                await self.rtde.send(self.setpoints, self._registers(q, command=0))
+                await self.rtde.send(self.setpoints, self._registers(q, command=CMD_HOLD))
                 self.outputs = dict(await self.rtde.receive(timeout=1.0))
         self._sent = q
+        self._braking = False
+        self._pending.clear()
         self.status = "idle"
         self._controlled = True
         self._publish(q)
@@ -435,20 +454,29 @@ class Servo:
                 continue
             slow = self._slowed()
             if slow is not None or self.problem is not None:
-                await self._hold_for_speed(motion, slow)
+                await self._hold_for_speed(slow)
+                self._publish(q)
+                continue
+            if self._braking and not self._resume(motion, q):
+                await self.rtde.send(self.setpoints, self._registers(q, command=CMD_BRAKE))
                 self._publish(q)
                 continue
             sp = motion.tick(q, self._gripper_state)
+            if sp.phase == "hold" and sp.moving:  # the motion layer stops: the controller brakes instead
+                self._brake("hold")
+                await self.rtde.send(self.setpoints, self._registers(q, command=CMD_BRAKE))
+                self._publish(q)
+                continue
             try:
                 target = self.guard.check(sp.q)
             except RobotError as exc:
                 # Nothing is sent; the motion layer restarts from the program's target, with no goal.
                 log.error("ur10e: set-point refused: %s; holding until a fresh goal", exc)
                 self._hold(motion)
-                await self.rtde.send(self.setpoints, self._registers(self._sent, command=0))
+                await self.rtde.send(self.setpoints, self._registers(self._sent, command=CMD_HOLD))
                 self._publish(q)
                 continue
-            await self.rtde.send(self.setpoints, self._registers(target, command=1))
+            await self.rtde.send(self.setpoints, self._registers(target, command=CMD_SERVO))
             self._sent = target
             self.status = sp.phase
             self._gripper_cmd = sp.gripper_width_m
@@ -456,26 +484,55 @@ class Servo:
 
     def _hold(self, motion: ArmMotion) -> None:
         """Drop every goal and start over from the program's target (where the arm settles), so the
-        next set-point continues from it instead of stepping back to where the lagging arm is."""
+        next set-point continues from it instead of stepping back to where the lagging arm is.
+
+        For a refused set-point: the arm settles on the last set-point the guard passed, never past it
+        (a brake from the arm's own speed could stop past it if the servo tracked closely)."""
         assert self._sent is not None
         motion.restart(self._sent)
         self.guard.reset(self._sent)
 
-    async def _hold_for_speed(self, motion: ArmMotion, slow: str | None) -> None:
+    def _brake(self, why: str) -> None:
+        """Start braking (command 3): the controller stops the arm and holds it where it stopped."""
+        if not self._braking:
+            log.info("ur10e: %s: braking with the controller's stopj", why)
+        self._braking = True
+        self.status = "hold"
+
+    def _resume(self, motion: ArmMotion, q: np.ndarray) -> bool:
+        """Leave the brake for a fresh goal, once the program has stopped the arm (status 3, the
+        joints still): the motion layer goes on from the measured joints, which the program took as its
+        target, so the first set-point is one small step from it. False: keep braking."""
+        if all(isinstance(g, HoldGoal) for g in self._pending):
+            return False  # nothing fresh (a hold while holding changes nothing)
+        qd = self.outputs.get("actual_qd")
+        still = isinstance(qd, tuple) and max(abs(float(v)) for v in qd) < STILL_RAD_S
+        if self.outputs.get(STATUS) != CMD_BRAKE or not still:
+            return False  # stopj still under way: the goal waits for it
+        motion.resync(q)
+        self.guard.reset(q)
+        self._sent = q
+        for goal in self._pending:
+            motion.goal(goal)
+        self._pending.clear()
+        self._braking = False
+        log.info("ur10e: braked; a fresh goal moves the arm on from where it stopped")
+        return True
+
+    async def _hold_for_speed(self, slow: str | None) -> None:
         """The arm is slowed (speed slider, reduced mode): an open-loop plan would run ahead of it and
-        the arm would rush to catch up once the speed is back. Stop commanding motion, say so, and
-        wait for full speed and a fresh goal."""
-        assert self._sent is not None
+        the arm would rush to catch up once the speed is back. Brake, say so, and wait for full speed
+        and a fresh goal (goals sent while slowed are dropped: they were meant for a plan that stopped)."""
         if slow is not None and self.problem is None:
             self.problem = slow
-            log.error("ur10e: %s; holding (no new motion until full speed and a fresh goal)", slow)
-            self._hold(motion)
-            self.status = "hold"
+            log.error("ur10e: %s; braking (no new motion until full speed and a fresh goal)", slow)
+            self._brake("speed slider")
         elif slow is None:
             log.info("ur10e: back to full speed; the arm moves on a fresh goal")
             self.problem = None
             self.status = "idle"
-        await self.rtde.send(self.setpoints, self._registers(self._sent, command=0))
+        self._pending.clear()
+        await self.rtde.send(self.setpoints, self._registers(None, command=CMD_BRAKE))
 
     async def _gripper_loop(self) -> None:
         """Send the gripper its new command and read its state, every 20 ms.
