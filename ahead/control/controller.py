@@ -69,7 +69,9 @@ class Controller:
     def __post_init__(self) -> None:
         self.held = False  # tracking lost: the arm is holding
         self.policy = self._policy(self.session.phase)
-        self.transitions: deque[Transition] = deque(maxlen=10_000)  # the latest, for inspection
+        # The latest, for inspection (the recording keeps them all): a Transition with its goal is about
+        # 0.5 KB, and 10,000 of them (about an hour of pick-and-place) grew the service by 5 MB.
+        self.transitions: deque[Transition] = deque(maxlen=500)
 
     @property
     def phase(self) -> Phase:
