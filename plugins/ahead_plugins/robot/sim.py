@@ -54,7 +54,7 @@ class SimConfig(PluginConfig):
     video_fps: float = Field(default=30.0, gt=0, le=60)
     video_size: tuple[int, int] = (640, 480)
     max_catch_up_s: float = Field(
-        default=0.02,
+        default=0.05,
         gt=0,
         le=1.0,
         description="wall clock: the most simulated time run in one go when the simulator fell behind; "
