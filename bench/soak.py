@@ -209,10 +209,13 @@ async def soak(args: argparse.Namespace, record_dir: Path) -> dict[str, Any]:
             await asyncio.sleep(0.05)
         rss_after_churn = rss_mb()
         counters = dict(service.counters)
+        # simulated time the wall-clock simulator gave up when it could not keep real time
+        slipped = getattr(service.robot, "slipped_s", None)
     return {
         "samples": samples,
         "client": client,
         "counters": counters,
+        "sim_slipped_s": None if slipped is None else round(float(slipped), 2),
         "tracemalloc_top": grew,
         "churn": {
             "connections": opened,
