@@ -270,7 +270,7 @@ class _Connection:
         are never delayed)."""
         self._strikes += 1
         self.service.count("strikes")
-        await asyncio.sleep(min(STRIKE_DELAY_S * 2 ** (self._strikes - 1), MAX_STRIKE_DELAY_S))
+        await asyncio.sleep(min(STRIKE_DELAY_S * 2 ** min(self._strikes - 1, 16), MAX_STRIKE_DELAY_S))
 
     async def _refused(self, result: Rejected) -> bool:
         self._record("/error", result.error)
