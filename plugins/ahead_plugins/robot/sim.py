@@ -161,7 +161,7 @@ class SimRobot(RobotPlugin):
         start = time.perf_counter()
         sim_start = float(self.sim.time)
         due = start
-        last_warning = -math.inf
+        last_warning, warned_at = -math.inf, 0.0
         while True:
             now = time.perf_counter()
             self.lateness_s.append(now - due)  # how late this period began (the loop's jitter)
@@ -173,8 +173,10 @@ class SimRobot(RobotPlugin):
                 if self._t_offset is not None:  # headset time runs on: keep the log in headset time
                     self._t_offset += slip
                     self.motion.time_offset = self._t_offset
-                if now - last_warning > 10.0:
-                    last_warning = now
+                # A busy spell now and then costs a few ms of simulated time and says nothing; a
+                # machine that cannot keep real time is worth a warning (at most every 10 s).
+                if now - last_warning > 10.0 and self.slipped_s - warned_at >= 0.1:
+                    last_warning, warned_at = now, self.slipped_s
                     log.warning(
                         "simulator %.0f ms behind the wall clock: simulated time slipped (%.2f s so far); "
                         "the machine is too busy for real time",
