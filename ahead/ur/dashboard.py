@@ -10,11 +10,11 @@ and the server decides that when the connection opens: switching to Remote means
 from __future__ import annotations
 
 import asyncio
-import contextlib
 import re
 from types import TracebackType
 
 from ahead.errors import RobotError
+from ahead.ur.stream import close_stream, open_stream
 
 DASHBOARD_PORT = 29999
 WELCOME = "Connected: Universal Robots Dashboard Server"
@@ -151,15 +151,15 @@ class DashboardClient:
     async def connect(self) -> None:
         """Open the connection and check the welcome line, so a wrong port fails here and not later."""
         where = f"{self.host}:{self.port}"
-        try:
-            self._reader, self._writer = await asyncio.wait_for(
-                asyncio.open_connection(self.host, self.port), self.timeout
-            )
-        except (OSError, TimeoutError) as exc:
-            raise DashboardError(
-                f"cannot reach the dashboard server at {where} ({exc or 'timed out'}); check the robot is "
+        self._reader, self._writer = await open_stream(
+            self.host,
+            self.port,
+            self.timeout,
+            lambda why: DashboardError(
+                f"cannot reach the dashboard server at {where} ({why}); check the robot is "
                 "on, the address is right and nothing blocks TCP 29999"
-            ) from exc
+            ),
+        )
         welcome = await self._readline("<connect>")
         if not welcome.startswith("Connected: Universal Robots Dashboard Server"):
             await self.close()
@@ -170,10 +170,7 @@ class DashboardClient:
 
     async def close(self) -> None:
         writer, self._reader, self._writer = self._writer, None, None
-        if writer is not None:
-            writer.close()
-            with contextlib.suppress(OSError):
-                await writer.wait_closed()
+        await close_stream(writer, self.timeout)
 
     async def __aenter__(self) -> DashboardClient:
         await self.connect()

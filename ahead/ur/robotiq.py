@@ -9,13 +9,13 @@ emulator; :class:`RobotiqGripper` is the asyncio glue with a timeout on every re
 from __future__ import annotations
 
 import asyncio
-import contextlib
 import re
 from collections.abc import Mapping
 from dataclasses import dataclass
 from types import TracebackType
 
 from ahead.errors import RobotError
+from ahead.ur.stream import close_stream, open_stream
 
 ROBOTIQ_PORT = 63352
 OPEN_WIDTH_M = 0.085  # 2F-85 stroke: POS 0 is 85 mm open, POS 255 closed
@@ -186,22 +186,19 @@ class RobotiqGripper:
         return self._writer is not None
 
     async def connect(self) -> None:
-        try:
-            self._reader, self._writer = await asyncio.wait_for(
-                asyncio.open_connection(self.host, self.port), self.timeout
-            )
-        except (OSError, TimeoutError) as exc:
-            raise GripperError(
-                f"cannot reach the Robotiq URCap socket at {self.host}:{self.port} ({exc or 'timed out'}); "
+        self._reader, self._writer = await open_stream(
+            self.host,
+            self.port,
+            self.timeout,
+            lambda why: GripperError(
+                f"cannot reach the Robotiq URCap socket at {self.host}:{self.port} ({why}); "
                 "check the URCap is installed and the gripper is enabled in the installation"
-            ) from exc
+            ),
+        )
 
     async def close(self) -> None:
         writer, self._reader, self._writer = self._writer, None, None
-        if writer is not None:
-            writer.close()
-            with contextlib.suppress(OSError):
-                await writer.wait_closed()
+        await close_stream(writer, self.timeout)
 
     async def __aenter__(self) -> RobotiqGripper:
         await self.connect()

@@ -30,6 +30,7 @@ from dataclasses import dataclass
 from types import TracebackType
 
 from ahead.errors import RobotError
+from ahead.ur.stream import close_stream, open_stream
 
 log = logging.getLogger(__name__)
 
@@ -161,15 +162,15 @@ class SecondaryClient:
         self.error: RobotError | None = None
 
     async def connect(self) -> None:
-        try:
-            self._reader, self._writer = await asyncio.wait_for(
-                asyncio.open_connection(self.host, self.port), self.timeout
-            )
-        except (OSError, TimeoutError) as exc:
-            raise RobotError(
-                f"cannot reach the secondary interface at {self.host}:{self.port} ({exc or 'timed out'}); "
+        self._reader, self._writer = await open_stream(
+            self.host,
+            self.port,
+            self.timeout,
+            lambda why: RobotError(
+                f"cannot reach the secondary interface at {self.host}:{self.port} ({why}); "
                 "check the robot is on and in Remote Control"
-            ) from exc
+            ),
+        )
         self._task = asyncio.create_task(self._read(), name=f"secondary {self.host}:{self.port}")
 
     async def close(self) -> None:
@@ -179,10 +180,7 @@ class SecondaryClient:
             with contextlib.suppress(asyncio.CancelledError):
                 await self._task
             self._task = None
-        if writer is not None:
-            writer.close()
-            with contextlib.suppress(OSError, TimeoutError):  # the controller may have closed it first
-                await asyncio.wait_for(writer.wait_closed(), self.timeout)
+        await close_stream(writer, self.timeout)
 
     async def __aenter__(self) -> SecondaryClient:
         await self.connect()
