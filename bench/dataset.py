@@ -11,7 +11,6 @@ Target (issue 3): the 1,000 trials generate in under two minutes on this 2-core 
 from __future__ import annotations
 
 import argparse
-import json
 import os
 import sys
 import tempfile
@@ -23,6 +22,7 @@ sys.path.insert(0, str(ROOT))
 
 from ahead.data.dataset import generate_dataset, load_episodes  # noqa: E402
 from ahead.data.windows import WindowPhase, make_windows  # noqa: E402
+from bench._machine import write_result  # noqa: E402
 
 
 def main() -> int:
@@ -76,9 +76,7 @@ def main() -> int:
     }
     for k, v in result.items():
         print(f"{k:>24}: {v}")
-    args.out.parent.mkdir(parents=True, exist_ok=True)
-    args.out.write_text(json.dumps(result, indent=2) + "\n")
-    print(f"wrote {args.out}")
+    write_result(args.out, result)
     return 0
 
 

@@ -34,7 +34,7 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
 from ahead.config import load_config  # noqa: E402
-from bench._machine import cpu_model  # noqa: E402
+from bench._machine import cpu_model, write_result  # noqa: E402
 from bench.pipeline import frames_at  # noqa: E402
 
 
@@ -195,9 +195,7 @@ def main() -> int:
         f"{result['p99_churned_vs_quiet']}x; target p99 < 5 ms and nothing lost: "
         f"{'met' if result['meets_target'] else 'NOT met'}"
     )
-    args.out.parent.mkdir(parents=True, exist_ok=True)
-    args.out.write_text(json.dumps(result, indent=2) + "\n")
-    print(f"wrote {args.out}")
+    write_result(args.out, result)
     return 0
 
 

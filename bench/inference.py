@@ -20,7 +20,6 @@ Target (issue: learned intent model): model p50 < 1 ms on one core; per-frame pa
 from __future__ import annotations
 
 import argparse
-import json
 import os
 import platform
 import sys
@@ -36,7 +35,7 @@ import numpy as np
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
-from _machine import cpu_model  # noqa: E402
+from _machine import cpu_model, write_result  # noqa: E402
 
 from ahead.scene_io import load_scene  # noqa: E402
 from ahead.synth.scripted import scripted_trials  # noqa: E402
@@ -306,9 +305,7 @@ def main() -> int:
         f"({model_p50:.3f} ms); "
         f"per-frame p99 < 3 ms: {'met' if met['per_frame_p99'] else 'NOT met'} ({pipe['p99_ms']:.3f} ms)"
     )
-    args.out.parent.mkdir(parents=True, exist_ok=True)
-    args.out.write_text(json.dumps(result, indent=2) + "\n")
-    print(f"wrote {args.out}")
+    write_result(args.out, result)
     return 0
 
 

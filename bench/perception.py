@@ -23,7 +23,6 @@ against the rendered truth (translation mm, rotation degrees).
 from __future__ import annotations
 
 import argparse
-import json
 import math
 import os
 import platform
@@ -40,7 +39,7 @@ sys.path.insert(0, str(ROOT))
 os.environ.setdefault("MUJOCO_GL", "egl")  # before mujoco is imported (ahead.perception.render)
 
 import cv2  # noqa: E402
-from _machine import cpu_model  # noqa: E402
+from _machine import cpu_model, write_result  # noqa: E402
 
 from ahead.config import load_config  # noqa: E402
 from ahead.core.scene import Scene  # noqa: E402
@@ -353,9 +352,7 @@ def main() -> int:
         f"camera to scene (a service, a box sliding 2 cm a frame, {latency['updates']} updates): "
         f"p50 {c['p50']:.1f} ms, p99 {c['p99']:.1f} ms"
     )
-    args.out.parent.mkdir(parents=True, exist_ok=True)
-    args.out.write_text(json.dumps(result, indent=2) + "\n")
-    print(f"wrote {args.out}")
+    write_result(args.out, result)
     return 0
 
 

@@ -37,6 +37,7 @@ from ahead.config import load_config  # noqa: E402
 from ahead.protocol.messages import Frame  # noqa: E402
 from ahead.scene_io import load_scene  # noqa: E402
 from ahead.synth.scripted import scripted_trials  # noqa: E402
+from bench._machine import write_result  # noqa: E402
 
 SCENE = ROOT / "configs" / "scenes" / "tabletop.yaml"
 
@@ -199,9 +200,7 @@ def main() -> int:
     print(
         f"target p99 < 1000 us and nothing lost at 120 Hz: {'met' if result['meets_target'] else 'NOT met'}"
     )
-    args.out.parent.mkdir(parents=True, exist_ok=True)
-    args.out.write_text(json.dumps(result, indent=2) + "\n")
-    print(f"wrote {args.out}")
+    write_result(args.out, result)
     return 0
 
 

@@ -40,7 +40,7 @@ from ahead.config import load_config  # noqa: E402
 from ahead.protocol.messages import Event, Frame  # noqa: E402
 from ahead.scene_io import load_scene  # noqa: E402
 from ahead.synth.scripted import scripted_trials  # noqa: E402
-from bench._machine import cpu_model  # noqa: E402
+from bench._machine import cpu_model, write_result  # noqa: E402
 
 SCENE = ROOT / "configs" / "scenes" / "tabletop.yaml"
 SETTLE_S = 300.0  # growth is measured from here: imports, caches and the first recording chunks are warm
@@ -300,9 +300,7 @@ def main() -> int:
         f"{c['rss_after_mb']:.1f} MB"
     )
     print(f"target (growth < 5 %, p99 < 5 ms, nothing lost): {'met' if s['meets_target'] else 'NOT met'}")
-    args.out.parent.mkdir(parents=True, exist_ok=True)
-    args.out.write_text(json.dumps(result, indent=2) + "\n")
-    print(f"wrote {args.out}")
+    write_result(args.out, result)
     return 0
 
 

@@ -28,7 +28,6 @@ from __future__ import annotations
 
 import argparse
 import copy
-import json
 import os
 import platform
 import statistics
@@ -46,7 +45,7 @@ from torch import Tensor, nn
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
-from _machine import cpu_model  # noqa: E402
+from _machine import cpu_model, write_result  # noqa: E402
 
 from ahead.model.layers import GATv2, GATv2Reference, hand_edges  # noqa: E402
 from ahead.model.net import IntentNet, ModelArgs, build  # noqa: E402
@@ -388,9 +387,7 @@ def main() -> int:
         f"the shipped relational model (fp32, 1x100): {rel_wps:.1f} windows/s vs the paper model at "
         f"today's default {ref_wps:.1f}: {shipped['speedup']:.1f}x"
     )
-    args.out.parent.mkdir(parents=True, exist_ok=True)
-    args.out.write_text(json.dumps(result, indent=2) + "\n")
-    print(f"wrote {args.out}")
+    write_result(args.out, result)
     return 0
 
 
