@@ -3,7 +3,9 @@ baseline's fit, and scoring on held-out sets.
 
 ``ahead heldout`` takes datasets (``--set NAME=DIR``, repeatable) and predictors: Nearest, the goal
 baseline (``--goal FILE``) and learned models (``--learned NAME=OBJECT.pt,SLOT.pt``, repeatable), and
-writes Table II per set, a summary across sets and the issue's targets for ``--primary``.
+writes Table II per set, Top-1 per distance and time bin, a summary across sets with the worst bin of
+``--primary`` per set and phase (and the worst of ``--families``), and the issue's targets for it.
+The predictors are built in one place, :func:`_methods`.
 """
 
 from __future__ import annotations
@@ -11,9 +13,12 @@ from __future__ import annotations
 import argparse
 import json
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from ahead.errors import ConfigError
+
+if TYPE_CHECKING:
+    from ahead.eval.heldout import Predictor
 
 
 def add_loso(sub: Any) -> None:
@@ -54,26 +59,13 @@ def add_loso(sub: Any) -> None:
 
 def _fixed(args: argparse.Namespace) -> int:
     """``ahead eval --checkpoints``: Table II of fixed models on the dataset (and --also sets)."""
-    from ahead.eval.heldout import evaluate_sets, goal_predictor, learned_predictor, nearest_predictor
+    from ahead.eval.heldout import evaluate_sets
 
     if args.dataset is None:
         raise ConfigError("--checkpoints scores models on a dataset: give --dataset DIR")
-    methods: dict[str, Any] = {"nearest": nearest_predictor}
-    if Path("weights/goal.json").is_file():
-        methods["goal"] = goal_predictor(Path("weights/goal.json"))
-    first = None
-    for item in args.checkpoints:
-        name, value = _pair(item, "--checkpoints")
-        files = value.split(",")
-        if len(files) != 2:
-            raise ConfigError(
-                f"--checkpoints {item!r}: give the object and the slot checkpoint, comma-separated"
-            )
-        for f in files:
-            if not Path(f).is_file():
-                raise ConfigError(f"--checkpoints {item!r}: {f} does not exist")
-        methods[name] = learned_predictor({"object": Path(files[0]), "slot": Path(files[1])}, 0.05)
-        first = first or name
+    goal = Path("weights/goal.json")
+    methods = _methods(goal=goal if goal.is_file() else None, learned=args.checkpoints, flag="--checkpoints")
+    first = next((m for m in methods if m not in ("nearest", "goal")), None)
     sets = {args.dataset.name: _windows(args.dataset, not args.no_progress)}
     for item in args.also:
         name, value = _pair(item, "--also")
@@ -157,8 +149,26 @@ def add_parsers(sub: Any) -> None:
         default=0.05,
         help="the learned models' average over frames, as the plugin's intent.smooth_s (0: none)",
     )
-    held.add_argument("--primary", help="the method the targets are checked for (default: first learned)")
+    held.add_argument(
+        "--primary",
+        help="the method the targets, margins and worst bins are for (default: the first learned model)",
+    )
     held.add_argument("--dense", default="", help="comma-separated set names that are dense slot layouts")
+    held.add_argument(
+        "--families",
+        default="",
+        metavar="NAME,NAME,...",
+        help="a group of the sets (held-out operator families): the summary adds the worst family, the "
+        "one with the smallest margin of --primary over max(Nearest, goal), and the group's mean",
+    )
+    held.add_argument(
+        "--min-bin-windows",
+        type=int,
+        default=100,
+        metavar="N",
+        help="a distance or time bin counts toward the worst bin (and the per-bin target) with at least "
+        "this many windows",
+    )
     held.add_argument("--out", type=Path, default=Path("bench/results/heldout"))
     held.add_argument(
         "--write-config",
@@ -178,6 +188,37 @@ def _windows(path: Path, progress: bool) -> Any:
     from ahead.data.cache import cached_windows
 
     return cached_windows(path, frames=30, seconds=0.5, stride=1, max_gap_s=0.1, progress=progress)
+
+
+def _methods(
+    *, goal: Path | None, learned: list[str], flag: str = "--learned", smooth_s: float = 0.05
+) -> dict[str, Predictor]:
+    """The predictors to score, name -> :data:`~ahead.eval.heldout.Predictor`: Nearest, the goal
+    baseline (with ``goal``'s parameters), then each learned ``NAME=OBJECT.pt,SLOT.pt`` of ``learned``
+    (``flag`` names the option in errors). The one place methods are built: a new kind goes here."""
+    from ahead.eval.heldout import goal_predictor, learned_predictor, nearest_predictor
+
+    methods: dict[str, Predictor] = {"nearest": nearest_predictor}
+    if goal is not None:
+        if not goal.is_file():
+            raise ConfigError(f"--goal {goal}: no such file (fit one with `ahead goal fit`)")
+        methods["goal"] = goal_predictor(goal)
+    for item in learned:
+        name, value = _pair(item, flag)
+        files = value.split(",")
+        if len(files) != 2:
+            raise ConfigError(f"{flag} {item!r}: give the object and the slot checkpoint, comma-separated")
+        for f in files:
+            if not Path(f).is_file():
+                raise ConfigError(f"{flag} {item!r}: {f} does not exist")
+        if name in methods:
+            raise ConfigError(f"{flag} {item!r}: the name {name!r} is taken")
+        methods[name] = learned_predictor({"object": Path(files[0]), "slot": Path(files[1])}, smooth_s)
+    return methods
+
+
+def _names(value: str) -> tuple[str, ...]:
+    return tuple(s.strip() for s in value.split(",") if s.strip())
 
 
 def _pair(item: str, flag: str) -> tuple[str, str]:
@@ -200,22 +241,33 @@ def run(args: argparse.Namespace) -> int:
         model.save(args.out)
         print(f"wrote {args.out}: object {model.object}, slot {model.slot}")
         return 0
-    from ahead.eval.heldout import evaluate_sets, goal_predictor, learned_predictor, nearest_predictor
+    from ahead.eval.heldout import evaluate_sets
 
-    methods: dict[str, Any] = {"nearest": nearest_predictor, "goal": goal_predictor(args.goal)}
-    for item in args.learned:
-        name, value = _pair(item, "--learned")
-        files = value.split(",")
-        if len(files) != 2:
-            raise ConfigError(f"--learned {item!r}: give the object and the slot checkpoint, comma-separated")
-        methods[name] = learned_predictor({"object": Path(files[0]), "slot": Path(files[1])}, args.smooth_s)
+    names = [_pair(item, "--set")[0] for item in args.sets]
+    families = _names(args.families)
+    unknown = [f for f in families if f not in names]
+    if unknown:
+        raise ConfigError(f"--families: {unknown} are not among the --set names ({', '.join(names)})")
+    if args.min_bin_windows < 1:
+        raise ConfigError(f"--min-bin-windows {args.min_bin_windows}: give at least 1")
+    methods = _methods(goal=args.goal, learned=args.learned, smooth_s=args.smooth_s)
+    primary = args.primary or next((m for m in methods if m not in ("nearest", "goal")), "goal")
+    if primary not in methods:
+        raise ConfigError(f"--primary {primary!r}: not one of the methods ({', '.join(methods)})")
     sets: dict[str, Any] = {}
     for item in args.sets:
         name, value = _pair(item, "--set")
         sets[name] = _windows(Path(value), not args.no_progress)
-    primary = args.primary or next((m for m in methods if m not in ("nearest", "goal")), "goal")
-    dense = tuple(s.strip() for s in args.dense.split(",") if s.strip())
-    data = evaluate_sets(sets, methods, args.out, primary=primary, dense=dense, progress=not args.no_progress)
+    data = evaluate_sets(
+        sets,
+        methods,
+        args.out,
+        primary=primary,
+        dense=_names(args.dense),
+        families=families,
+        min_bin_windows=args.min_bin_windows,
+        progress=not args.no_progress,
+    )
     print((args.out / "report.md").read_text().split("\n## ")[0])
     missed = {n: [t["target"] for t in e.get("targets", []) if not t["met"]] for n, e in data["sets"].items()}
     print(json.dumps({"targets missed": missed}, indent=1))

@@ -8,6 +8,7 @@ Keeping this numpy-only lets the same code score the learned models and the *Nea
 
 from __future__ import annotations
 
+import itertools
 import math
 from dataclasses import asdict, dataclass
 from typing import Any
@@ -24,6 +25,22 @@ DIST_EDGES: FloatArray = np.arange(0.0, 1.5 + 1e-9, 0.05)
 TIME_EDGES: FloatArray = np.arange(0.0, 3.0 + 1e-9, 0.1)
 DIST_EDGES.setflags(write=False)
 TIME_EDGES.setflags(write=False)
+#: Coarse bins of the per-bin report (issue 22): palm-to-target distance (m) and time to event (s); the
+#: last bin of each is open (``> 0.70 m``, ``> 1.6 s``). Bins are half-open ``[lo, hi)``.
+DIST_BINS: FloatArray = np.array([0.0, 0.10, 0.20, 0.30, 0.45, 0.70, np.inf])
+TIME_BINS: FloatArray = np.array([0.0, 0.3, 0.6, 0.9, 1.2, 1.6, np.inf])
+DIST_BINS.setflags(write=False)
+TIME_BINS.setflags(write=False)
+
+
+def bin_labels(edges: npt.NDArray[np.floating[Any]], digits: int) -> list[str]:
+    """``"0-0.10"``, ``"0.10-0.20"``, ..., ``">0.70"``: one label per bin of ``edges``."""
+
+    def num(v: float) -> str:
+        return "0" if v == 0 else f"{v:.{digits}f}"
+
+    e = [float(v) for v in edges]
+    return [f">{num(lo)}" if math.isinf(hi) else f"{num(lo)}-{num(hi)}" for lo, hi in itertools.pairwise(e)]
 
 
 def wilson(k: int, n: int, z: float = 1.96) -> tuple[float, float]:
@@ -289,6 +306,9 @@ class PhaseMetrics:
     top3_vs_distance: Curve
     top1_vs_time: Curve
     top3_vs_time: Curve
+    # Top-1 in the coarse bins (DIST_BINS, TIME_BINS by default), unsmoothed: the per-bin report.
+    top1_by_distance_bin: Curve | None = None
+    top1_by_time_bin: Curve | None = None
 
     def to_dict(self) -> dict[str, Any]:
         """A JSON-serialisable summary (nan becomes ``None``); curves are included as lists."""
@@ -327,6 +347,8 @@ def phase_metrics(
     eval_rows: BoolArray | None = None,
     dist_edges: npt.NDArray[np.floating[Any]] = DIST_EDGES,
     time_edges: npt.NDArray[np.floating[Any]] = TIME_EDGES,
+    dist_bins: npt.NDArray[np.floating[Any]] = DIST_BINS,
+    time_bins: npt.NDArray[np.floating[Any]] = TIME_BINS,
     threshold: float = 0.8,
     min_count: int = 20,
     smooth: int = 3,
@@ -337,8 +359,9 @@ def phase_metrics(
     Accuracy, curves and crossings use only ``eval_rows`` (the protocol's stride-5 subset; all rows if
     ``None``), so they match the paper's sampling. Lead and Flip use every row, because a streak of
     ``streak`` consecutive windows only means 0.1 s at 60 Hz when windows are one frame apart. Lead and
-    Flip are computed from Top-1 correctness. ``episode`` ids must be unique across the rows given
-    (combine fold and episode index when pooling LOSO folds).
+    Flip are computed from Top-1 correctness. ``dist_bins`` and ``time_bins`` are the coarse bins
+    of the per-bin Top-1 (``top1_by_distance_bin``, ``top1_by_time_bin``; not smoothed). ``episode``
+    ids must be unique across the rows given (combine fold and episode index when pooling LOSO folds).
     """
     top1_all, top3_all = correctness(probs, mask, target, centroids)
     distance = np.asarray(distance, dtype=np.float64)
@@ -367,6 +390,8 @@ def phase_metrics(
         top3_vs_distance=curves["t3d"],
         top1_vs_time=curves["t1t"],
         top3_vs_time=curves["t3t"],
+        top1_by_distance_bin=accuracy_curve(d, t1, dist_bins, 1),
+        top1_by_time_bin=accuracy_curve(tt, t1, time_bins, 1),
     )
 
 

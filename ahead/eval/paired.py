@@ -34,7 +34,7 @@ class PairedDifference:
 
 
 def _per_episode_top1(windows: WindowSet, target: Target, predictor: Predictor) -> dict[int, float]:
-    from ahead.model.train import phase_rows, window_rank
+    from ahead.model.rows import phase_rows, window_rank
 
     rows = phase_rows(windows, target)
     probs = predictor(windows, target, rows)

@@ -1,8 +1,9 @@
 """Table II, the crossing-bin reliability table, accuracy curves and policy thresholds from metrics.
 
 ``results[method][phase]`` holds one :class:`~ahead.eval.metrics.PhaseMetrics` per method and phase
-(``"object"`` or ``"slot"``). Plots use matplotlib's object-oriented Agg API, so they never need a
-display and leave pyplot's global state alone.
+(``"object"`` or ``"slot"``); :func:`plot_bins` draws the coarse bins of the per-bin report. Plots
+use matplotlib's object-oriented Agg API, so they never need a display and leave pyplot's global
+state alone.
 """
 
 from __future__ import annotations
@@ -16,7 +17,7 @@ from matplotlib.axes import Axes
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
-from ahead.eval.metrics import Crossing, Curve, PhaseMetrics
+from ahead.eval.metrics import Crossing, Curve, PhaseMetrics, bin_labels
 
 Results = Mapping[str, Mapping[str, PhaseMetrics]]
 
@@ -151,6 +152,50 @@ def plot_curves(results: Results, out_dir: Path, threshold: float = 0.8) -> list
         fig.savefig(path, dpi=120)
         paths.append(path)
     return paths
+
+
+def _bin_curve(m: PhaseMetrics, axis: str) -> Curve | None:
+    return m.top1_by_distance_bin if axis == "distance" else m.top1_by_time_bin
+
+
+def plot_bins(results: Results, out_dir: Path, min_windows: int = 100) -> Path | None:
+    """Write ``accuracy_by_bin.png``: Top-1 per coarse distance bin and per time-to-event bin, one line
+    per method (rows object/slot); the window count is under each bin's label, and bins with fewer
+    than ``min_windows`` windows are shaded. None when no metrics carry the coarse bins."""
+    if not any(_bin_curve(m, "distance") is not None for phases in results.values() for m in phases.values()):
+        return None
+    out_dir.mkdir(parents=True, exist_ok=True)
+    fig = Figure(figsize=(11, 7), layout="constrained")
+    FigureCanvasAgg(fig)
+    axes = fig.subplots(2, 2, sharey=True)
+    for r, (phase, label) in enumerate(PHASES):
+        for c, (axis, unit, digits) in enumerate((("distance", "m", 2), ("time", "s", 1))):
+            ax = axes[r][c]
+            ref: Curve | None = None
+            for i, (method, phases) in enumerate(results.items()):
+                m = phases.get(phase)
+                curve = None if m is None else _bin_curve(m, axis)
+                if curve is None:
+                    continue
+                ref = ref or curve
+                x = range(len(curve.n))
+                ax.plot(x, curve.acc, "o-", color=f"C{i % 10}", lw=1.6, ms=5, label=method)
+            if ref is not None:
+                ticks = [f"{b}\nn={n}" for b, n in zip(bin_labels(ref.edges, digits), ref.n, strict=True)]
+                ax.set_xticks(range(len(ticks)), ticks, fontsize="small")
+                for j, n in enumerate(ref.n):
+                    if n < min_windows:
+                        ax.axvspan(j - 0.5, j + 0.5, color="0.85", zorder=0)
+            what = "distance to target" if axis == "distance" else "time to event"
+            ax.set_title(f"{label}: Top-1 by {what} ({unit})")
+            ax.set_ylim(0.0, 1.02)
+            ax.grid(alpha=0.3)
+            ax.set_ylabel("Top-1")
+    axes[0][0].legend(loc="lower left", fontsize="small")
+    fig.suptitle(f"Top-1 per bin (shaded: fewer than {min_windows} windows)")
+    path = out_dir / "accuracy_by_bin.png"
+    fig.savefig(path, dpi=120)
+    return path
 
 
 def summary(results: Results) -> dict[str, Any]:
