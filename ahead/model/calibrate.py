@@ -9,7 +9,7 @@ training participants) by minimising the negative log-likelihood, then folded in
 from __future__ import annotations
 
 import math
-from typing import Any
+from typing import TYPE_CHECKING
 
 import numpy as np
 import numpy.typing as npt
@@ -17,7 +17,12 @@ import torch
 from torch import Tensor, nn
 
 from ahead.data.windows import WindowSet
+from ahead.model.inference import predict
 from ahead.model.net import IntentNet
+from ahead.model.rows import phase_rows, split_episodes, window_rank
+
+if TYPE_CHECKING:
+    from ahead.model.trainconfig import TrainConfig
 
 
 @torch.no_grad()
@@ -53,22 +58,19 @@ def fold_temperature(net: IntentNet, temperature: float) -> None:
             layer.bias.div_(temperature)
 
 
-def validation_rows(config: Any, windows: WindowSet) -> npt.NDArray[np.bool_]:
+def validation_rows(config: TrainConfig, windows: WindowSet) -> npt.NDArray[np.bool_]:
     """The validation windows of a training run (the same held-out episodes ``train`` used)."""
-    from ahead.model.train import phase_rows, split_episodes, window_rank
-
     target = config.model.target
+    assert target is not None, "calibration is per phase: the model needs a target"
     rows = phase_rows(windows, target) & ~np.isin(windows.participant, list(config.exclude))
     val = split_episodes(windows, rows, config.val_fraction, config.seed)
     return np.asarray(val & (window_rank(windows) % config.val_stride == 0))
 
 
 @torch.no_grad()
-def calibrate(net: IntentNet, config: Any, windows: WindowSet) -> dict[str, float]:
+def calibrate(net: IntentNet, config: TrainConfig, windows: WindowSet) -> dict[str, float]:
     """Fit the temperature on the run's validation windows and fold it into ``net``; returns the
     temperature and the validation NLL before and after."""
-    from ahead.model.train import predict
-
     target = net.args.target
     assert target is not None
     rows = validation_rows(config, windows)

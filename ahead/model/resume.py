@@ -31,7 +31,7 @@ from ahead.data.windows import WindowSet
 from ahead.model.checkpoint import FORMAT, RESUME_FORMAT, CheckpointError, atomic_save, read_payload
 
 if TYPE_CHECKING:
-    from ahead.model.train import TrainConfig
+    from ahead.model.trainconfig import TrainConfig
 
 VERSION = 1
 CHANGEABLE = frozenset(

@@ -18,7 +18,8 @@ resumed run with a larger ``max_minutes`` goes on training (on a schedule stretc
 the learning rate rises to where that schedule stands, a warm restart). Several processes
 (:mod:`ahead.model.distributed`, ``torchrun``) train one model data-parallel, on CPUs or CUDA GPUs.
 
-Batches and their augmentation: :mod:`ahead.model.batches`.
+Batches and their augmentation: :mod:`ahead.model.batches`; the settings: :mod:`ahead.model.trainconfig`;
+which windows: :mod:`ahead.model.rows`; probabilities: :mod:`ahead.model.inference`.
 """
 
 from __future__ import annotations
@@ -34,78 +35,37 @@ from typing import Any, Literal
 import numpy as np
 import numpy.typing as npt
 import torch
-from pydantic import BaseModel, ConfigDict, Field
 from torch import Tensor, nn
 from torch.nn.parallel import DistributedDataParallel
 from tqdm import tqdm
 
-from ahead.data.windows import WindowPhase, WindowSet
+from ahead.data.windows import WindowSet
 from ahead.errors import ConfigError
 from ahead.model.batches import AugmentConfig, Tensors, batch_loss
+from ahead.model.calibrate import calibrate
 from ahead.model.checkpoint import save_checkpoint
-from ahead.model.distributed import Device, Dist, single
-from ahead.model.net import IntentNet, ModelArgs, PhaseView, Target, UnifiedNet, build
+from ahead.model.distributed import Dist, single
+from ahead.model.inference import predict
+from ahead.model.net import IntentNet, Target, UnifiedNet, build
 from ahead.model.resume import EpochLog, RunState, fingerprint, load_resume, restore, save_resume
+from ahead.model.rows import phase_rows, split_episodes, window_rank
+from ahead.model.trainconfig import TrainConfig
 
-__all__ = ["AugmentConfig", "EpochLog", "TrainConfig", "TrainResult", "evaluate_loss", "predict", "train"]
+__all__ = [
+    "AugmentConfig",
+    "EpochLog",
+    "TrainConfig",
+    "TrainResult",
+    "evaluate_loss",
+    "phase_rows",
+    "predict",
+    "split_episodes",
+    "train",
+    "window_rank",
+]
 
 
 Stop = Literal["epochs", "early", "time", "steps"]
-
-
-class _Strict(BaseModel):
-    model_config = ConfigDict(extra="forbid", frozen=True)
-
-
-class TrainConfig(_Strict):
-    """One training run. ``ahead train`` builds it from a YAML file and ``--set`` overrides."""
-
-    model: ModelArgs = Field(default_factory=ModelArgs)
-    calibrate: bool = Field(
-        default=True,
-        description="per-phase models: fit a temperature on the validation windows and fold it in, so "
-        "confidence means what it says (the controller latches at 0.65)",
-    )
-    epochs: int = Field(default=12, ge=1)
-    batch_size: int = Field(default=100, ge=1, description="B of the paper")
-    micro_batch: int = Field(default=25, ge=1, description="windows per forward pass; same gradient")
-    epoch_stride: int = Field(default=10, ge=1, description="an epoch takes every n-th window of an episode")
-    lr: float = Field(default=1e-3, gt=0)
-    weight_decay: float = Field(default=1e-4, ge=0)
-    warmup: float = Field(default=0.05, ge=0, lt=1, description="fraction of the run spent warming up")
-    patience: int = Field(default=3, ge=1, description="epochs without a better validation loss")
-    val_fraction: float = Field(default=0.1, gt=0, lt=1, description="episodes held out for validation")
-    val_stride: int = Field(default=5, ge=1)
-    max_minutes: float | None = Field(
-        default=None,
-        gt=0,
-        description="stop after this much training time, summed over resumed sittings (keeps the best)",
-    )
-    max_steps: int | None = Field(
-        default=None,
-        ge=1,
-        description="stop after this many optimizer steps, as if killed (no validation; the lr "
-        "schedule still spans `epochs`): to cut a run at a known point and resume it",
-    )
-    checkpoint_minutes: float = Field(
-        default=3.0, gt=0, description="rewrite the resume file this often (and at every epoch's end)"
-    )
-    device: Device = Field(default="auto", description="auto: a CUDA GPU where there is one, else the CPU")
-    bf16: bool = Field(default=True, description="bfloat16 autocast (on CPU about 1.4x faster)")
-    threads: int | None = Field(default=None, ge=1, description="torch threads (default: all cores)")
-    seed: int = 0
-    augment: AugmentConfig = Field(default_factory=AugmentConfig)
-    exclude: tuple[str, ...] = Field(default=(), description="participants left out (LOSO hold-out)")
-    init: Path | None = Field(
-        default=None,
-        description="fine-tune: start from this checkpoint's weights (its model args must be `model`)",
-    )
-    encoder_lr: float = Field(
-        default=1.0,
-        ge=0,
-        description="the encoder's learning rate as a fraction of lr (0 freezes it): fine-tuning on a "
-        "little data moves the decision layers and keeps the features",
-    )
 
 
 @dataclass
@@ -134,32 +94,6 @@ class TrainResult:
             "stopped": self.stopped,
             **(extra or {}),
         }
-
-
-def phase_rows(windows: WindowSet, target: Target) -> npt.NDArray[np.bool_]:
-    """Windows a ``target`` model trains and is evaluated on (III-B.3)."""
-    if target == "object":
-        return np.asarray(windows.phase == WindowPhase.PRE_GRASP)
-    return np.asarray(windows.phase != WindowPhase.PRE_GRASP)
-
-
-def window_rank(windows: WindowSet) -> npt.NDArray[np.int64]:
-    """Position of each window within its episode (windows are stored in time order per episode)."""
-    episode = windows.episode
-    start = np.r_[0, np.flatnonzero(np.diff(episode)) + 1]
-    lengths = np.diff(np.r_[start, len(episode)])
-    return np.arange(len(episode)) - np.repeat(start, lengths)
-
-
-def split_episodes(
-    windows: WindowSet, rows: npt.NDArray[np.bool_], fraction: float, seed: int
-) -> npt.NDArray[np.bool_]:
-    """A validation mask over ``rows``: whole episodes, about ``fraction`` of them."""
-    episodes = np.unique(windows.episode[rows])
-    rng = np.random.default_rng(seed)
-    k = max(1, round(fraction * len(episodes)))
-    val_eps = rng.choice(episodes, size=min(k, len(episodes) - 1) if len(episodes) > 1 else 0, replace=False)
-    return rows & np.isin(windows.episode, val_eps)
 
 
 @dataclass
@@ -249,8 +183,6 @@ def train(
     net.eval().to("cpu")
     extra: dict[str, Any] = {}
     if config.calibrate and isinstance(net, IntentNet) and dist.main:
-        from ahead.model.calibrate import calibrate
-
         extra["calibration"] = calibrate(net, config, windows)
         log(f"calibrated: temperature {extra['calibration']['temperature']:.3f}")
     if out is not None and dist.main:
@@ -556,27 +488,3 @@ def _eval_sums(
         total += float(loss)
         correct += int(right)
     return total, correct
-
-
-@torch.no_grad()
-def predict(
-    net: IntentNet | UnifiedNet,
-    windows: WindowSet,
-    target: Target,
-    rows: npt.NDArray[np.bool_] | None = None,
-    batch: int = 50,
-) -> npt.NDArray[np.float32]:
-    """Softmax probabilities (len(rows), 10) of ``target`` for the selected windows, float32."""
-    net.eval()
-    view = PhaseView(net, target)
-    idx = np.flatnonzero(rows) if rows is not None else np.arange(len(windows))
-    tensors = Tensors(windows)
-    ent, mask = (
-        (tensors.objects, tensors.object_mask) if target == "object" else (tensors.slots, tensors.slot_mask)
-    )
-    out = np.empty((len(idx), ent.shape[1]), dtype=np.float32)
-    for s in range(0, len(idx), batch):
-        i = torch.from_numpy(idx[s : s + batch])
-        logits = view(tensors.hand[i], tensors.head[i], ent[i], mask[i])
-        out[s : s + len(i)] = torch.softmax(logits, dim=-1).numpy()
-    return out
