@@ -68,6 +68,17 @@ $(TEST)/heldout/dataset.json: | $(STAMP)
 	$(GEN) --participants random:5311-5316 --scenes 3 --seed 5310 --layout tray --out $(TEST)/dense-tray
 	$(GEN) --participants random:5321-5326 --scenes 3 --seed 5320 --layout shelf --out $(TEST)/dense-shelf
 	$(GEN) --participants random:5401-5406 --scenes 6 --seed 5400 --rigid-hand --out $(TEST)/rigid
+	$(GEN) --participants drop:7501-7506 --scenes 6 --seed 7500 --out $(TEST)/fam-drop
+	$(GEN) --participants controller:7511-7516 --scenes 6 --seed 7510 --out $(TEST)/fam-controller
+	$(GEN) --participants packing:7521-7526 --scenes 6 --seed 7520 --out $(TEST)/fam-packing
+	$(GEN) --participants mind:7531-7536 --scenes 6 --seed 7530 --out $(TEST)/fam-mind
+	$(GEN) --participants hesitant:7541-7546 --scenes 6 --seed 7540 --out $(TEST)/fam-hesitant
+	$(GEN) --participants gaze:7551-7556 --scenes 6 --seed 7550 --out $(TEST)/fam-gaze
+	$(GEN) --participants realistic:7561-7566 --scenes 6 --seed 7560 --out $(TEST)/fam-realistic
+# The fam-* sets: held-out families of people with real people's habits, never trained on (docs/data.md,
+# docs/operator.md "Realism traits"), 6 people x 6 scenes x 5 trials each, each family with its own
+# session conditions (controller: rigid hand at 20-30 Hz; packing: box and tray cells; ...).
+FAMILIES := drop controller packing mind hesitant gaze realistic
 
 # The shipped models (weights/README.md): the goal baseline's parameters, then the relational object
 # and slot models on the broad mix (30 min each at most, side by side on two cores; resumable with
@@ -81,7 +92,7 @@ weights: $(STAMP) $(BROAD)/dataset.json
 
 # Every held-out set, Nearest / goal / the paper's model / the shipped one; thresholds from the
 # validation set into the service config (bench/results/heldout/report.md).
-SETS := $(foreach s,heldout others rate90 rate20 dense-box dense-tray dense-shelf rigid,--set $(s)=$(TEST)/$(s))
+SETS := $(foreach s,heldout others rate90 rate20 dense-box dense-tray dense-shelf rigid $(FAMILIES:%=fam-%),--set $(s)=$(TEST)/$(s))
 heldout: $(STAMP) $(VAL)/dataset.json $(TEST)/heldout/dataset.json
 	$(BIN)/ahead heldout --set val=$(VAL) $(SETS) --dense dense-box,dense-tray,dense-shelf \
 		--learned paper=weights/paper-object.pt,weights/paper-slot.pt \

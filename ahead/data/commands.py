@@ -18,7 +18,9 @@ def add_parsers(sub: Any) -> None:
     gen.add_argument(
         "--participants",
         default="5",
-        help="a count (5 = p1..p5; more adds random ones) or names: p1,p3,random:7, ranges: broad:1-40",
+        help="a count (5 = p1..p5; more adds random ones) or names: p1,p3,random:7, ranges: broad:1-40; "
+        "held-out families (drop, controller, packing, mind, hesitant, gaze, realistic: drop:1-6) bring "
+        "their own conditions",
     )
     gen.add_argument("--scenes", type=int, default=40)
     gen.add_argument("--trials", type=int, default=5, help="trials per scene")

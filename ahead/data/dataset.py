@@ -202,12 +202,18 @@ def _seed(seed: int, *keys: object) -> int:
 def _run_job(job: _Job) -> list[dict[str, Any]]:
     from dataclasses import replace
 
-    from ahead.synth.conditions import Conditions, draw_conditions, make_scene
+    from ahead.synth.conditions import Conditions, draw_conditions, family_conditions, make_scene
     from ahead.synth.operator import SyntheticOperator
+    from ahead.synth.participants import family_of
     from ahead.synth.participants import participant as get_participant
 
     scene_rng = np.random.default_rng(job.scene_seed)
-    if job.mix == "broad":
+    family = family_of(job.participant)
+    if family is not None:  # a held-out family brings its own session; the flags' overrides still win
+        base = draw_conditions(scene_rng) if job.mix == "broad" else Conditions(rate_hz=job.rate_hz)
+        drawn = family_conditions(family, np.random.default_rng([job.trial_seed, 0xFA3C0]), base)
+        conditions = replace(drawn, **dict(job.overrides))
+    elif job.mix == "broad":
         conditions = replace(draw_conditions(scene_rng), **dict(job.overrides))
     else:
         conditions = Conditions(rate_hz=job.rate_hz, **dict(job.overrides))

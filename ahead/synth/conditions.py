@@ -6,6 +6,7 @@ rate. ``Conditions`` names one session's departures from it, and :func:`draw_con
 broad training mix (issue 11): tracking rates of 20-120 Hz with bursts of dropped frames, rigid hands
 (a hand holding a controller), 3-10 objects, slot radii of 0.04-0.25 m, and dense layouts whose slots
 stand 8-15 cm apart (a tray on the table, a shelf above its far edge, a box of six 11 cm slots).
+:func:`family_conditions` gives the held-out families (``participants.FAMILIES``) their own sessions.
 
 Everything is drawn from one ``numpy.random.Generator``: a seed fixes the output.
 """
@@ -68,6 +69,24 @@ def draw_conditions(rng: np.random.Generator) -> Conditions:
         rate_hz=round(rate, 2),
         rigid_hand=bool(rng.random() < 0.25),
         drop_bursts_per_s=float(rng.uniform(0.0, 0.6)) if rng.random() < 0.5 else 0.0,
+        layout=layout,  # type: ignore[arg-type]
+    )
+
+
+def family_conditions(family: str, rng: np.random.Generator, base: Conditions) -> Conditions:
+    """A held-out family's session (``ahead.synth.participants.FAMILIES``): its layout drawn from the
+    family's layouts, its rate from the family's range (else ``base``'s), a rigid hand with the family's
+    probability; drop bursts as in ``base``."""
+    from ahead.synth.participants import FAMILIES
+
+    fam = FAMILIES[family]
+    layout = str(fam.layouts[int(rng.integers(len(fam.layouts)))])
+    rate = base.rate_hz if fam.rate_hz is None else round(float(rng.uniform(*fam.rate_hz)), 2)
+    rigid = bool(rng.random() < fam.rigid_p) if fam.rigid_p > 0 else base.rigid_hand
+    return Conditions(
+        rate_hz=rate,
+        rigid_hand=rigid,
+        drop_bursts_per_s=base.drop_bursts_per_s,
         layout=layout,  # type: ignore[arg-type]
     )
 
@@ -141,4 +160,13 @@ def _objects_clear_of(rng: np.random.Generator, slots: list[tuple[np.ndarray, fl
     return Scene(objects=objects, slots=spheres)
 
 
-__all__ = ["DENSE_LAYOUTS", "LAYOUTS", "PAPER", "Conditions", "Layout", "draw_conditions", "make_scene"]
+__all__ = [
+    "DENSE_LAYOUTS",
+    "LAYOUTS",
+    "PAPER",
+    "Conditions",
+    "Layout",
+    "draw_conditions",
+    "family_conditions",
+    "make_scene",
+]

@@ -66,8 +66,10 @@ def initial_gaze(
     if r < 0.65:  # already on the cued target (it was highlighted before the start pinch)
         return target + rng.normal(0.0, 0.04, 3)
     if r < 0.75:  # the left hand that just pinched to start
-        return np.array([-0.25, 0.12, eye[2] + 0.25]) + rng.normal(0.0, 0.04, 3)
-    return np.array([0.0, 0.0, -0.02]) + rng.normal(0.0, [0.15, 0.02, 0.1])
+        hand: FloatArray = np.array([-0.25, 0.12, eye[2] + 0.25]) + rng.normal(0.0, 0.04, 3)
+        return hand
+    ahead: FloatArray = np.array([0.0, 0.0, -0.02]) + rng.normal(0.0, [0.15, 0.02, 0.1])
+    return ahead
 
 
 def scan(rng: np.random.Generator, scene: Scene, exclude: str) -> FloatArray | None:
@@ -106,6 +108,8 @@ def head_motion(
     neutral = np.array([np.radians(rng.normal(0.0, 3.0)), NEUTRAL_PITCH + np.radians(rng.normal(0, 3))])
     gain = float(np.clip(p.head_gain + rng.normal(0.0, 0.07), 0.1, 0.95))
     gains = np.array([gain, 0.8 * gain])  # the head takes less of vertical gaze shifts
+    if p.head_aim > 0:  # and real people's head points (nearly) at the target: FACTS.md
+        gains = gains + p.head_aim * (1.0 - gains)
 
     def head_angles(point: FloatArray) -> FloatArray:
         g = gaze_angles(eye, point)

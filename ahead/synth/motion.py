@@ -52,6 +52,12 @@ class TrialMotion:
     corrections: int = 0  # corrective sub-movements (reach and transport)
     grip_width: float = 0.0  # the object's extent along the grip axis, metres
     object_position: FloatArray = field(default_factory=lambda: np.zeros((0, 3)))  # (n, 3) its centre
+    changed_mind_toward: str | None = None  # ground truth: the object a change of mind first reached for
+    hovered_toward: str | None = None  # the near object a reach hovered between the target and
+    slot_changed_mind_toward: str | None = None  # the slot a change of mind first carried toward
+    slot_hovered_toward: str | None = None  # the near slot a carry hovered between the target and
+    object_rest: FloatArray | None = None  # (3,) where the item comes to rest in the slot after the
+    # release (a drop release: it falls from above and beside the slot); None: where it was released
 
     def messages(self) -> list[Frame | Event | Select]:
         """Frames, events and selects in time order (an event follows the frame it happened in)."""

@@ -223,9 +223,15 @@ class SyntheticOperator:
             i_grasp, i_end = selects[1][0], selects[3][0]
         else:
             i_grasp = int(np.searchsorted(rel, plan.t_contact))
-            i_entry = _carry(obj, slot, plan, rel, palm, rot, i_grasp, obj_pos)
-            t_release = max(plan.t_end, float(rel[i_entry]) + 0.15)
-            i_end = int(np.searchsorted(rel, t_release))
+            entered = _carry(obj, slot, rel, palm, rot, i_grasp, obj_pos)
+            if plan.object_rest is None:
+                i_entry = entered if entered is not None else int(np.searchsorted(rel, plan.t_arrive_slot))
+                t_release = max(plan.t_end, float(rel[i_entry]) + 0.15)
+                i_end = int(np.searchsorted(rel, t_release))
+            else:  # a drop release: the item may enter the slot's sphere only as it falls, after the
+                # release; slot_entry then names the slot it settles in, at the release at the latest
+                i_end = min(int(np.searchsorted(rel, plan.t_end)), rel.shape[0] - 1)
+                i_entry = entered if entered is not None and entered <= i_end else i_end
             events = [(i_grasp, "grasp"), (i_entry, "slot_entry"), (i_end, "release")]
         i_end = min(i_end, rel.shape[0] - 1)
         keep = slice(0, i_end + 1)
@@ -267,6 +273,11 @@ class SyntheticOperator:
             corrections=plan.corrections,
             grip_width=plan.grasp.width,
             object_position=obj_pos,
+            changed_mind_toward=plan.changed_mind_toward,
+            hovered_toward=plan.hovered_toward,
+            slot_changed_mind_toward=plan.slot_changed_mind_toward,
+            slot_hovered_toward=plan.slot_hovered_toward,
+            object_rest=None if plan.object_rest is None else plan.object_rest.copy(),
         )
 
     # ----------------------------------------------------------------------------------- rest
@@ -330,21 +341,20 @@ class SyntheticOperator:
 def _carry(
     obj: Cuboid,
     slot: Sphere,
-    plan: Plan,
     rel: FloatArray,
     palm: FloatArray,
     rot: FloatArray,
     i_grasp: int,
     obj_pos: FloatArray,
-) -> int:
+) -> int | None:
     """Move the held object with the hand from frame ``i_grasp`` on (``obj_pos``, in place); return the
-    frame its centre enters the slot's sphere (or the planned arrival if it never does)."""
+    frame its centre enters the slot's sphere, or None if it never does."""
     offset = rotate(quat_conjugate(rot[i_grasp]), obj.position - palm[i_grasp])
     obj_pos[i_grasp:] = palm[i_grasp:] + rotate(rot[i_grasp:], offset)
     inside = np.linalg.norm(obj_pos - slot.centre, axis=-1) <= slot.radius
     inside[: i_grasp + 1] = False
     after = np.flatnonzero(inside)
-    return int(after[0]) if after.size else int(np.searchsorted(rel, plan.t_arrive_slot))
+    return int(after[0]) if after.size else None
 
 
 def _events(times: FloatArray, events: list[tuple[int, str]], obj: Cuboid, slot: Sphere) -> list[Event]:

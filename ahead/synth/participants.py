@@ -10,7 +10,8 @@ Every field is a per-person mean; the operator model adds trial-to-trial variabi
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass
+from dataclasses import dataclass, field, replace
+from typing import Any
 
 import numpy as np
 
@@ -50,6 +51,15 @@ class Participant:
     seat_z_m: float = -0.65  # where the eyes are along z (the operator at the near edge)
     lean_gain: float = 0.7  # fraction of a reach beyond comfortable arm's length the trunk takes
     rest_height_m: float = 0.2  # palm height above the table at rest
+    # --- realism traits of real people (FACTS.md "Real people"; docs/operator.md "Realism traits").
+    # All 0 (off) for p1-p5, lab1 and random: people, whose trials stay what they were.
+    release_height_m: float = 0.0  # drop release: the held item's centre this far above the slot centre
+    release_beside_m: float = 0.0  # ... and a mean this far beside it; the item drops and settles in
+    hold_offset_m: float = 0.0  # the held item sits this far ahead of the palm (a controller's grip)
+    head_aim: float = 0.0  # the head also takes this fraction of the rest of each gaze shift (1: points)
+    homing_m: float = 0.0  # the last this-many metres of a reach or carry: slow and corrective (Woodworth)
+    mind_change_rate: float = 0.0  # per reach and per carry: first heading for another candidate
+    hover_rate: float = 0.0  # per reach and per carry: hovering between the target and a near candidate
 
 
 # Five distinct people (3 male, 2 female hands, as in the paper). Means of the synthetic trial
@@ -340,12 +350,132 @@ def random_participant(
     return Participant(id=id, **values)
 
 
+# The realism traits (docs/operator.md "Realism traits"), each a group of fields switched on together.
+TRAITS: dict[str, tuple[str, ...]] = {
+    "drop": ("release_height_m", "release_beside_m"),
+    "hold": ("hold_offset_m",),
+    "aim": ("head_aim",),
+    "homing": ("homing_m",),
+    "mind": ("mind_change_rate",),
+    "hover": ("hover_rate",),
+}
+# Moderate ranges for the training population: BROAD_NONE of broad people have none of the traits, the
+# others each trait group with probability BROAD_TRAIT_P (drawn from their own stream, so broad:<seed>'s
+# other parameters are what they were before the traits existed).
+BROAD_TRAITS: dict[str, tuple[float, float]] = {
+    "release_height_m": (0.01, 0.06),
+    "release_beside_m": (0.01, 0.05),
+    "hold_offset_m": (0.01, 0.05),
+    "head_aim": (0.1, 0.7),
+    "homing_m": (0.04, 0.12),
+    "mind_change_rate": (0.02, 0.15),
+    "hover_rate": (0.02, 0.15),
+}
+BROAD_NONE = 0.25
+BROAD_TRAIT_P = 0.5
+
+
+@dataclass(frozen=True)
+class Family:
+    """A held-out family of people (``<name>:<seed>``): a base person from ``POPULATION`` (the
+    ``random:`` ranges, unlike training) with realism traits at strong values (``traits``, uniform
+    ranges, beyond ``BROAD_TRAITS`` where sensible), and the session conditions ``ahead dataset
+    generate`` gives it (``ahead.synth.conditions.family_conditions``)."""
+
+    tag: int  # its own seed stream: never that of random:<seed> or broad:<seed>
+    traits: dict[str, tuple[float, float]]
+    layouts: tuple[str, ...] = ("paper",)  # one drawn per session
+    rate_hz: tuple[float, float] | None = None  # uniform per session; None: the dataset's rate
+    rigid_p: float = 0.0  # probability per session of a rigid hand (a held controller)
+    about: str = ""
+    extra: dict[str, tuple[float, float]] = field(default_factory=dict)  # base parameters it redraws
+
+
+_DROP = {"release_height_m": (0.015, 0.04), "release_beside_m": (0.01, 0.035), "homing_m": (0.08, 0.16)}
+FAMILIES: dict[str, Family] = {
+    "drop": Family(0xD40, _DROP, about="releases above and beside the slot"),
+    "controller": Family(
+        0xC07,
+        {**_DROP, "release_beside_m": (0.005, 0.03), "hold_offset_m": (0.015, 0.035), "head_aim": (0.3, 0.7)},
+        layouts=("paper", "box"),
+        rate_hz=(20.0, 30.0),
+        rigid_p=1.0,
+        about="a hand-held controller: rigid hand at 20-30 Hz, the item ahead of the palm, drop releases",
+    ),
+    "packing": Family(
+        0x9AC,
+        {**_DROP, "hold_offset_m": (0.0, 0.02), "head_aim": (0.3, 0.7)},
+        layouts=("box", "tray"),
+        about="box and tray layouts of tight cells, drop releases (the real packing recordings)",
+    ),
+    "mind": Family(0x3D1, {"mind_change_rate": (0.5, 0.8)}, about="frequent changes of mind mid-movement"),
+    "hesitant": Family(
+        0x4E5,
+        {"hover_rate": (0.5, 0.8)},
+        layouts=("paper", "tray", "box", "shelf"),
+        about="frequent hovering between two near candidates, objects and slots",
+        extra={"hesitation_rate": (0.3, 0.6)},
+    ),
+    "gaze": Family(
+        0x6A2,
+        {"head_aim": (0.85, 1.0)},
+        about="the head points at each target and leads to the destination early",
+        extra={"head_lead_s": (0.6, 1.1), "gaze_to_slot_s": (-0.45, -0.2)},
+    ),
+    "realistic": Family(
+        0x4EA,
+        {
+            **_DROP,
+            "hold_offset_m": (0.0, 0.03),
+            "head_aim": (0.3, 0.8),
+            "mind_change_rate": (0.1, 0.3),
+            "hover_rate": (0.1, 0.3),
+        },
+        layouts=("paper", "wide", "box", "tray", "shelf"),
+        rigid_p=0.5,
+        about="all the traits together, on every layout, half with a controller",
+    ),
+}
+
+
+def broad_traits(seed: int) -> dict[str, float]:
+    """The realism traits of ``broad:<seed>`` (empty for the BROAD_NONE share without any)."""
+    rng = np.random.default_rng([seed, 0xB40AD, 0x7EA17])
+    if rng.random() < BROAD_NONE:
+        return {}
+    out: dict[str, float] = {}
+    for fields in TRAITS.values():
+        on = rng.random() < BROAD_TRAIT_P
+        for name in fields:
+            value = float(rng.uniform(*BROAD_TRAITS[name]))
+            if on:
+                out[name] = value
+    return out
+
+
+def family_participant(family: str, seed: int) -> Participant:
+    """``<family>:<seed>``: a base person from POPULATION, then the family's parameters."""
+    fam = FAMILIES[family]
+    rng = np.random.default_rng([seed, 0xFA311, fam.tag])
+    base = random_participant(rng, id=f"{family}:{seed}", population=POPULATION)
+    ranges = {**fam.extra, **fam.traits}
+    values: dict[str, Any] = {name: float(rng.uniform(lo, hi)) for name, (lo, hi) in ranges.items()}
+    return replace(base, **values)
+
+
+def family_of(name: str) -> str | None:
+    """The held-out family of a participant name (``"drop:3"`` -> ``"drop"``), or None."""
+    kind, sep, seed = name.partition(":")
+    return kind if sep and kind in FAMILIES and seed.isdigit() else None
+
+
 _RANDOM = re.compile(r"^(random|broad):(\d+)$")
 
 
 def participant(name: str) -> Participant:
     """``"p1"``..``"p5"``, a stand-in (``"lab1"``), ``"random:<seed>"`` for a reproducible draw from the
-    population, or ``"broad:<seed>"`` for one from the wider training population (``BROAD_POPULATION``)."""
+    population, ``"broad:<seed>"`` for one from the wider training population (``BROAD_POPULATION``,
+    with realism traits), or ``"<family>:<seed>"`` for a held-out family's person (``FAMILIES``)."""
     if name in PARTICIPANTS:
         return PARTICIPANTS[name]
     if name in STAND_INS:
@@ -355,6 +485,14 @@ def participant(name: str) -> Participant:
         # The two populations get different streams: broad:7 is not random:7 with wider ranges.
         seed = int(m.group(2)) if m.group(1) == "random" else [int(m.group(2)), 0xB40AD]
         population = POPULATION if m.group(1) == "random" else BROAD_POPULATION
-        return random_participant(np.random.default_rng(seed), id=name, population=population)
-    valid = ", ".join([*PARTICIPANTS, *STAND_INS, "random:<seed>", "broad:<seed>"])
+        person = random_participant(np.random.default_rng(seed), id=name, population=population)
+        if m.group(1) == "random":
+            return person
+        traits: dict[str, Any] = broad_traits(int(m.group(2)))
+        return replace(person, **traits)
+    family = family_of(name)
+    if family is not None:
+        return family_participant(family, int(name.partition(":")[2]))
+    families = [f"{f}:<seed>" for f in FAMILIES]
+    valid = ", ".join([*PARTICIPANTS, *STAND_INS, "random:<seed>", "broad:<seed>", *families])
     raise ValueError(f"unknown participant {name!r}; valid names are {valid}")

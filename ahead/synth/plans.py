@@ -11,7 +11,7 @@ same in the slot (IV-B: "triggered via UI panels").
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Final
 
 import numpy as np
@@ -24,7 +24,7 @@ from ahead.core.geometry import (
     rotate,
 )
 from ahead.core.scene import Cuboid, Scene, Sphere
-from ahead.synth._common import UP, X_AXIS, heading, lognormal, unit
+from ahead.synth._common import UP, X_AXIS, Z_AXIS, heading, lognormal, unit
 from ahead.synth.gaze import Fixation, head_turn_time, scan
 from ahead.synth.grip import (
     TABLE_CLEARANCE_M,
@@ -40,9 +40,11 @@ from ahead.synth.grip import (
 from ahead.synth.hand_model import aperture_range, hand_joints, pinch_point_local
 from ahead.synth.motion import Interface
 from ahead.synth.participants import Participant
-from ahead.synth.submovements import Move, Step, reach_moves, transport_moves
+from ahead.synth.submovements import Move, Step, homing, hover_moves, reach_moves, transport_moves
 
 HESITATION_RADIUS_M: Final = 0.30  # distractors this close to the target can draw a hesitation
+DROP_SETTLE: Final = 0.5  # a drop release settles this much of the usual time before letting go
+MIND_SWITCH: Final = (0.3, 0.7)  # a change of mind redirects the movement at this fraction of it
 CUE_HEIGHT_M: Final = 0.10  # the target cue sphere floats this far above the object's top (III-B.2)
 DWELL_THRESHOLD_S: Final = 1.0  # the Dwell baseline selects after this long near an object (IV-B)
 DWELL_RADIUS_M: Final = 0.10  # "near": palm to object centroid, what the dwell interface keeps to
@@ -71,6 +73,11 @@ class Plan:
     rest_aperture: float
     rest_curl: float
     selects: list[PlannedSelect] = field(default_factory=list)
+    changed_mind_toward: str | None = None  # the object a change of mind first reached for
+    hovered_toward: str | None = None  # the near object a reach hovered between the target and
+    slot_changed_mind_toward: str | None = None  # the slot a change of mind first carried toward
+    slot_hovered_toward: str | None = None  # the near slot a carry hovered between the target and
+    object_rest: FloatArray | None = None  # a drop release: where the item settles, in the slot
 
 
 def reaction(p: Participant, rng: np.random.Generator) -> float:
@@ -91,6 +98,9 @@ def plan_grasp(
     """Natural and dwell trials: reach (maybe hesitating), grasp, carry, settle."""
     dwell = interface == "dwell"
     grasp = grasp_pose(p, rng, obj, shoulder)
+    if p.hold_offset_m > 0:  # a controller's grip point: the palm stays back, the item ahead of it
+        ahead_of_palm = rotate(grasp.rotation, Z_AXIS) * p.hold_offset_m * rng.uniform(0.85, 1.15)
+        grasp = replace(grasp, palm=grasp.palm - ahead_of_palm)
     t_move = reaction(p, rng)
     t_head = head_turn_time(p, rng, t_move)
     gaze: list[Fixation] = []
@@ -101,20 +111,34 @@ def plan_grasp(
             gaze.append((t_scan, seen))
             t_head = max(t_head, t_scan + rng.uniform(0.25, 0.45))
     distractor = _distractor(p, rng, scene, obj)
+    mind, near = _other_object(p, rng, scene, obj) if distractor is None else (None, None)
     # Aperture and finger curl (Jeannerod 1984): open with the reach, peak at 60-70%, close on it.
     shape = reach_grip(p, rng, grasp)
     hover, hover_rot = grasp.palm, grasp.rotation
     if dwell:
         hover, hover_rot = _dwell_hover(p, rng, obj, grasp, shape.max_aperture, shape.reach_curl)
-    detour = None if distractor is None else hover + (distractor.position - obj.position)
-    moves, t_arrive, t_switch, corrections = reach_moves(
-        p, rng, t_move, start, hover, float(min(obj.size[0], obj.size[2])), detour
-    )
-    if distractor is not None:
-        gaze.append((t_head, distractor.position.copy()))
-        gaze.append((max(t_switch - rng.uniform(0.0, 0.15), t_head + 0.15), obj.position.copy()))
+    width = float(min(obj.size[0], obj.size[2]))
+    first = distractor or mind
+    detour = None if first is None else hover + (first.position - obj.position)
+    if near is not None:
+        between = hover + 0.5 * (near.position - obj.position) + UP * rng.uniform(0.03, 0.07)
+        toward = unit(near.position - obj.position)
+        moves, t_arrive, t_switch = hover_moves(p, rng, t_move, start, between, toward, hover, width, 0.0)
+        corrections = 0
+        if p.homing_m > 0:
+            moves, t_arrive = homing(p, rng, moves, 0.0)
+        gaze.append((t_head, 0.5 * (near.position + obj.position)))
+        gaze.append((max(t_switch - rng.uniform(0.0, 0.1), t_head + 0.15), obj.position.copy()))
     else:
-        gaze.append((t_head, obj.position.copy()))
+        switch = MIND_SWITCH if mind is not None else (0.32, 0.58)
+        moves, t_arrive, t_switch, corrections = reach_moves(
+            p, rng, t_move, start, hover, width, detour, switch
+        )
+        if first is not None:
+            gaze.append((t_head, first.position.copy()))
+            gaze.append((max(t_switch - rng.uniform(0.0, 0.15), t_head + 0.15), obj.position.copy()))
+        else:
+            gaze.append((t_head, obj.position.copy()))
     t_contact = t_arrive + rng.uniform(0.0, 0.06)
     t_final, dur_final = t_contact, 0.0
     if dwell:
@@ -136,13 +160,47 @@ def plan_grasp(
     place_rot = place_rotation(rng, grasp, slot, shoulder)
     offset = obj.position - grasp.palm  # held object relative to the palm, world, at the grasp
     offset_local = rotate(quat_conjugate(grasp.rotation), offset)
-    palm_goal = _slot_goal(rng, slot, rotate(place_rot, offset_local), float(obj.size[1]))
-    t_moves, t_arrive_slot, c2 = transport_moves(p, rng, t_lift, grasp.palm, palm_goal, slot.radius, True)
+    held = rotate(place_rot, offset_local)
+    drop = p.release_height_m > 0 or p.release_beside_m > 0
+    if drop:  # release above and beside the slot; the item drops and settles into it
+        palm_goal, rest = _drop_goal(p, rng, slot, held, float(obj.size[1]), grasp.palm)
+    else:
+        palm_goal, rest = _slot_goal(rng, slot, held, float(obj.size[1])), None
+    slot_mind, slot_near = _other_slot(p, rng, scene, slot)
+    t_switch_slot = -1.0
+    if slot_near is not None:
+        between = palm_goal + 0.5 * (slot_near.centre - slot.centre)
+        between[1] = max(between[1], palm_goal[1]) + rng.uniform(0.02, 0.06)  # above the cells
+        toward = unit(slot_near.centre - slot.centre)
+        height = p.lift_m * rng.uniform(0.6, 1.4)
+        t_moves, t_arrive_slot, t_switch_slot = hover_moves(
+            p, rng, t_lift, grasp.palm, between, toward, palm_goal, slot.radius, height
+        )
+        c2 = 0
+        if p.homing_m > 0:
+            t_moves, t_arrive_slot = homing(p, rng, t_moves, 0.25)
+    else:
+        slot_detour = None if slot_mind is None else palm_goal + (slot_mind.centre - slot.centre)
+        t_moves, t_arrive_slot, c2 = transport_moves(
+            p, rng, t_lift, grasp.palm, palm_goal, slot.radius, True, slot_detour
+        )
+        if slot_detour is not None:
+            t_switch_slot = t_moves[1].t0  # the redirecting sub-movement
     moves += t_moves
     rot_steps.append((t_lift, t_arrive_slot - t_lift, place_rot))
     t_gaze_slot = max(t_grasp_c + p.gaze_to_slot_s + rng.normal(0.0, 0.1), gaze[-1][0] + 0.3)
-    gaze.append((t_gaze_slot, slot.centre + rng.normal(0.0, 0.3 * slot.radius, 3)))
-    t_end = t_arrive_slot + max(0.08, p.settle_s * lognormal(rng, 0.35))
+    first_slot = slot_mind or slot_near
+    if first_slot is None:
+        gaze.append((t_gaze_slot, slot.centre + rng.normal(0.0, 0.3 * slot.radius, 3)))
+    else:
+        look = first_slot.centre if slot_mind is not None else 0.5 * (slot.centre + first_slot.centre)
+        gaze.append((t_gaze_slot, look + rng.normal(0.0, 0.3 * slot.radius, 3)))
+        t_back = max(t_switch_slot - rng.uniform(0.0, 0.15), t_gaze_slot + 0.15)
+        gaze.append((t_back, slot.centre + rng.normal(0.0, 0.3 * slot.radius, 3)))
+    settle = p.settle_s * lognormal(rng, 0.35)
+    if drop:
+        settle *= DROP_SETTLE  # letting go above the slot takes less care than setting down in it
+    t_end = t_arrive_slot + max(0.08, settle)
     return Plan(
         moves=moves,
         rot_steps=rot_steps,
@@ -159,7 +217,66 @@ def plan_grasp(
         grasp=grasp,
         rest_aperture=shape.rest_aperture,
         rest_curl=shape.rest_curl,
+        changed_mind_toward=None if mind is None else mind.id,
+        hovered_toward=None if near is None else near.id,
+        slot_changed_mind_toward=None if slot_mind is None else slot_mind.id,
+        slot_hovered_toward=None if slot_near is None else slot_near.id,
+        object_rest=rest,
     )
+
+
+def _other_object(
+    p: Participant, rng: np.random.Generator, scene: Scene, obj: Cuboid
+) -> tuple[Cuboid | None, Cuboid | None]:
+    """(an object a change of mind first reaches for, any other one; a near one a hesitating reach
+    hovers between the target and), at most one of them; no draws for a person without either trait."""
+    others = [o for o in scene.objects if o.id != obj.id]
+    if p.mind_change_rate > 0 and others and rng.random() < p.mind_change_rate:
+        return others[rng.integers(len(others))], None
+    near = [o for o in others if np.linalg.norm((o.position - obj.position)[[0, 2]]) <= HESITATION_RADIUS_M]
+    if p.hover_rate > 0 and near and rng.random() < p.hover_rate:
+        return None, near[rng.integers(len(near))]
+    return None, None
+
+
+def _other_slot(
+    p: Participant, rng: np.random.Generator, scene: Scene, slot: Sphere
+) -> tuple[Sphere | None, Sphere | None]:
+    """The same for a carry: (a slot a change of mind first heads for, a near slot to hover over)."""
+    others = [s for s in scene.slots if s.id != slot.id]
+    if p.mind_change_rate > 0 and others and rng.random() < p.mind_change_rate:
+        return others[rng.integers(len(others))], None
+    near = [s for s in others if np.linalg.norm(s.centre - slot.centre) <= HESITATION_RADIUS_M]
+    if p.hover_rate > 0 and near and rng.random() < p.hover_rate:
+        return None, near[rng.integers(len(near))]
+    return None, None
+
+
+def _drop_goal(
+    p: Participant,
+    rng: np.random.Generator,
+    slot: Sphere,
+    offset: FloatArray,
+    obj_height: float,
+    start: FloatArray,
+) -> tuple[FloatArray, FloatArray]:
+    """(palm goal, where the item settles) of a drop release: the item let go ``release_height_m``
+    above the slot's centre and about ``release_beside_m`` beside it, mostly on the side the carry
+    comes from (the hand stops short and lets it drop); it settles near the centre, inside the slot."""
+    direction = heading(start - slot.centre) + rng.vonmises(0.0, 1.0)
+    beside = p.release_beside_m * lognormal(rng, 0.5)
+    height = p.release_height_m * rng.uniform(0.6, 1.4)
+    item = slot.centre + beside * np.array([np.sin(direction), 0.0, np.cos(direction)]) + UP * height
+    item[1] = max(item[1], 0.5 * obj_height + 0.02)  # not through the table
+    settle_dir = rng.uniform(0.0, 2 * np.pi)
+    rest = slot.centre + 0.3 * slot.radius * rng.uniform(0.0, 1.0) * np.array(
+        [np.sin(settle_dir), 0.0, np.cos(settle_dir)]
+    )
+    rest[1] = float(
+        np.clip(0.5 * obj_height, slot.centre[1] - 0.5 * slot.radius, slot.centre[1] + 0.5 * slot.radius)
+    )
+    palm: FloatArray = item - offset
+    return palm, rest
 
 
 def _distractor(p: Participant, rng: np.random.Generator, scene: Scene, obj: Cuboid) -> Cuboid | None:

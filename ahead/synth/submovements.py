@@ -132,12 +132,30 @@ def reach_moves(
     goal: FloatArray,
     width: float,
     detour: FloatArray | None,
+    switch: tuple[float, float] = (0.32, 0.58),
 ) -> tuple[list[Move], float, float, int]:
     """Sub-movements from ``start`` to ``goal``: (moves, end time, hesitation switch time, corrections).
 
-    ``detour``: a hesitation first aims at this point (a distractor's grasp) and is redirected; the
-    switch time is -1 without one.
+    ``detour``: a hesitation (or a change of mind) first aims at this point (another object's grasp)
+    and is redirected at a fraction ``switch`` of the first movement; the switch time is -1 without
+    one. A person with ``homing_m`` ends with a slow corrective phase (``homing``).
     """
+    moves, end, t_switch, corrections = _reach_moves(p, rng, t_move, start, goal, width, detour, switch)
+    if p.homing_m > 0:
+        moves, end = homing(p, rng, moves, 0.0)
+    return moves, end, t_switch, corrections
+
+
+def _reach_moves(
+    p: Participant,
+    rng: np.random.Generator,
+    t_move: float,
+    start: FloatArray,
+    goal: FloatArray,
+    width: float,
+    detour: FloatArray | None,
+    switch: tuple[float, float],
+) -> tuple[list[Move], float, float, int]:
     warp = warp_for_peak(float(np.clip(p.peak_velocity_time + rng.normal(0, 0.03), 0.36, 0.52)))
     curv = p.curvature * lognormal(rng, 0.4)
     first_goal = goal if detour is None else detour
@@ -152,7 +170,7 @@ def reach_moves(
     moves: list[Move] = []
     t1 = mt * rng.uniform(0.9, 1.0)
     moves.append(Move(t_move, t1, detour - start, bow(rng, delta0, curv * dist0, 2.0), warp=warp))
-    t_switch = t_move + t1 * rng.uniform(0.32, 0.58)
+    t_switch = t_move + t1 * rng.uniform(*switch)
     mt2 = movement_time(p, rng, float(np.linalg.norm(goal - detour)), width, REACH_A_S, REACH_B_S, 1.0)
     dur2 = max(mt2 * rng.uniform(0.8, 1.0), 0.3)
     moves.append(Move(t_switch, dur2, goal - detour, warp=warp))
@@ -213,8 +231,125 @@ def transport_moves(
     goal: FloatArray,
     radius: float,
     lift: bool,
+    detour: FloatArray | None = None,
 ) -> tuple[list[Move], float, int]:
-    """Sub-movements carrying the hand from the grasp to the slot: (moves, end time, corrections)."""
+    """Sub-movements carrying the hand from the grasp to the slot: (moves, end time, corrections).
+
+    ``detour``: a change of mind first carries toward this point (another slot's goal) and is
+    redirected at 30-70 % of the way; ``homing_m`` adds a slow, off-centre final phase (``homing``).
+    """
+    if detour is not None:
+        moves, end, c = _redirected_transport(p, rng, t_lift, start, goal, radius, lift, detour)
+    else:
+        moves, end, c = _transport_moves(p, rng, t_lift, start, goal, radius, lift)
+    if p.homing_m > 0:
+        moves, end = homing(p, rng, moves, 0.25)
+    return moves, end, c
+
+
+def _redirected_transport(
+    p: Participant,
+    rng: np.random.Generator,
+    t_lift: float,
+    start: FloatArray,
+    goal: FloatArray,
+    radius: float,
+    lift: bool,
+    detour: FloatArray,
+) -> tuple[list[Move], float, int]:
+    """A carry that first heads for ``detour`` and is redirected to ``goal`` mid-flight (double step)."""
+    delta = detour - start
+    dist = float(np.linalg.norm(delta))
+    mt = movement_time(p, rng, dist, 2 * radius, TRANSPORT_A_S, TRANSPORT_B_S, p.transport_speed)
+    warp = warp_for_peak(float(np.clip(p.peak_velocity_time + rng.normal(0, 0.04), 0.34, 0.55)))
+    path_bow = bow(rng, delta, p.transport_curvature * lognormal(rng, 0.5) * dist, 0.0)
+    height = p.lift_m * rng.uniform(0.6, 1.4) if lift else 0.0
+    t_switch = t_lift + mt * rng.uniform(0.3, 0.7)
+    mt2 = movement_time(
+        p,
+        rng,
+        float(np.linalg.norm(goal - detour)),
+        2 * radius,
+        TRANSPORT_A_S,
+        TRANSPORT_B_S,
+        p.transport_speed,
+    )
+    dur2 = max(mt2 * rng.uniform(0.8, 1.0), 0.3)
+    moves = [Move(t_lift, mt, delta, path_bow, height, warp), Move(t_switch, dur2, goal - detour, warp=warp)]
+    return moves, max(t_lift + mt, t_switch + dur2), 0
+
+
+def hover_moves(
+    p: Participant,
+    rng: np.random.Generator,
+    t0: float,
+    start: FloatArray,
+    between: FloatArray,
+    toward: FloatArray,
+    goal: FloatArray,
+    width: float,
+    lift: float,
+) -> tuple[list[Move], float, float]:
+    """Hesitation between two near candidates: go to ``between`` them, hover there drifting toward the
+    other one (``toward``, a unit vector) and back, then commit to ``goal``: (moves, end, commit time).
+    ``lift``: how high the first movement lifts (a carry), 0 for a reach."""
+    a, b, scale = (TRANSPORT_A_S, TRANSPORT_B_S, p.transport_speed) if lift else (REACH_A_S, REACH_B_S, 1.0)
+    d1 = between - start
+    dist1 = float(np.linalg.norm(d1))
+    mt1 = movement_time(p, rng, dist1, 2 * width, a, b, scale)
+    warp = warp_for_peak(float(np.clip(p.peak_velocity_time + rng.normal(0, 0.03), 0.36, 0.52)))
+    moves = [Move(t0, mt1, d1, bow(rng, d1, p.curvature * dist1, 2.0), lift, warp)]
+    t_hover = t0 + 0.92 * mt1
+    hold = rng.uniform(0.35, 0.9) * np.sqrt(p.speed)
+    sway = toward * rng.uniform(0.01, 0.03) + rng.normal(0.0, 0.004, 3)
+    moves.append(Move(t_hover, 0.5 * hold, sway))
+    moves.append(Move(t_hover + 0.45 * hold, 0.55 * hold, -2.0 * sway))
+    t_commit = t_hover + 0.9 * hold
+    here = between - sway
+    mt2 = movement_time(p, rng, float(np.linalg.norm(goal - here)), width, a, b, scale)
+    dur2 = max(mt2 * rng.uniform(0.8, 1.0), 0.3)
+    moves.append(Move(t_commit, dur2, goal - here, warp=warp))
+    return moves, t_commit + dur2, t_commit
+
+
+def homing(
+    p: Participant, rng: np.random.Generator, moves: list[Move], wander: float
+) -> tuple[list[Move], float]:
+    """Woodworth's (1899) second component: the last ``homing_m`` (10-20 cm for real people) of the
+    movement is slow and corrective. The last large sub-movement stops that far short of its end, a
+    little off its line, and two slow overlapping corrective sub-movements home in, the first missing
+    by a few mm; ``wander`` scales how far off the goal the hand ends (0: on it, a grasp)."""
+    k = max(range(len(moves)), key=lambda i: (float(np.linalg.norm(moves[i].delta)) > 0.05, i))
+    m = moves[k]
+    length = float(np.linalg.norm(m.delta))
+    h = min(p.homing_m * lognormal(rng, 0.3), 0.6 * length)
+    if h < 0.01:
+        return moves, max(mv.t1 for mv in moves)
+    u = unit(m.delta)
+    off = bow(rng, m.delta, h * rng.uniform(0.1, 0.3), 0.0)
+    short = -u * h + off
+    t1 = m.duration * (1.0 - h / max(length, 1e-6))  # less ground, quicker
+    moves = [*moves[:k], Move(m.t0, t1, m.delta + short, m.bow, m.lift, m.warp), *moves[k + 1 :]]
+    dur = (0.2 + 1.5 * h) * np.sqrt(p.speed) * rng.uniform(0.85, 1.2)
+    t_h = m.t0 + t1 * rng.uniform(0.8, 0.92)
+    miss = rng.normal(0.0, 0.004, 3)
+    moves.append(Move(t_h, dur, -short + miss, warp=1.0))
+    dur2 = rng.uniform(0.15, 0.3) * np.sqrt(p.speed)
+    t2 = t_h + dur * rng.uniform(0.6, 0.8)
+    beside = wander * bow(rng, m.delta, h * rng.uniform(0.0, 0.3), 0.0)  # where it ends, off the goal
+    moves.append(Move(t2, dur2, beside - miss))
+    return moves, max(mv.t1 for mv in moves)
+
+
+def _transport_moves(
+    p: Participant,
+    rng: np.random.Generator,
+    t_lift: float,
+    start: FloatArray,
+    goal: FloatArray,
+    radius: float,
+    lift: bool,
+) -> tuple[list[Move], float, int]:
     delta = goal - start
     dist = float(np.linalg.norm(delta))
     mt = movement_time(p, rng, dist, 2 * radius, TRANSPORT_A_S, TRANSPORT_B_S, p.transport_speed)
