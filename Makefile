@@ -4,7 +4,7 @@ VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 
-.PHONY: demo test test-all lint docs bench soak weights heldout eval study web clean
+.PHONY: demo test test-all lint docs bench soak weights fusion heldout eval study web clean
 
 $(STAMP): pyproject.toml
 	@test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
@@ -90,14 +90,30 @@ weights: $(STAMP) $(BROAD)/dataset.json
 	$(BIN)/ahead export weights/ahead-object.pt --out weights/ahead-object.onnx
 	$(BIN)/ahead export weights/ahead-slot.pt --out weights/ahead-slot.onnx
 
-# Every held-out set, Nearest / goal / the paper's model / the shipped one; thresholds from the
-# validation set into the service config (bench/results/heldout/report.md).
+# Every held-out set, Nearest / goal / the shipped models alone (`model`) / as served, through the
+# fusion gate (`ahead`); thresholds from the validation set into the service config
+# (bench/results/heldout/report.md). The paper's Decoupled model (weights/paper-*) is scored with
+# `--learned paper=weights/paper-object.pt,weights/paper-slot.pt` (slow on a CPU: GATv2 per window).
 SETS := $(foreach s,heldout others rate90 rate20 dense-box dense-tray dense-shelf rigid $(FAMILIES:%=fam-%),--set $(s)=$(TEST)/$(s))
+comma := ,
+empty :=
+space := $(empty) $(empty)
+FAMS := $(subst $(space),$(comma),$(FAMILIES:%=fam-%))
 heldout: $(STAMP) $(VAL)/dataset.json $(TEST)/heldout/dataset.json
-	$(BIN)/ahead heldout --set val=$(VAL) $(SETS) --dense dense-box,dense-tray,dense-shelf \
-		--learned paper=weights/paper-object.pt,weights/paper-slot.pt \
-		--learned ahead=weights/ahead-object.pt,weights/ahead-slot.pt --primary ahead \
+	$(BIN)/ahead heldout --set val=$(VAL) $(SETS) --dense dense-box,dense-tray,dense-shelf,fam-packing \
+		--learned model=weights/ahead-object.pt,weights/ahead-slot.pt \
+		--fused ahead=weights/ahead-object.pt,weights/ahead-slot.pt,weights/fusion.json --primary ahead \
+		--families $(FAMS) \
 		--out bench/results/heldout --write-config configs/default.yaml --thresholds-from val
+
+# The fusion gate of the shipped models with the goal cues (docs/model.md "Fusion"): fitted on people no
+# model trained on, the validation set and another population's (data/val-others).
+VAL_OTHERS := data/val-others
+$(VAL_OTHERS)/dataset.json: | $(STAMP)
+	$(GEN) --participants random:6101-6108 --scenes 6 --seed 6100 --out $(VAL_OTHERS)
+fusion: $(STAMP) $(VAL)/dataset.json $(VAL_OTHERS)/dataset.json
+	$(BIN)/ahead fusion fit --dataset $(VAL) --dataset $(VAL_OTHERS) \
+		--learned weights/ahead-object.pt,weights/ahead-slot.pt --out weights/fusion.json
 
 # Table II on our data: 5-fold leave-one-subject-out of p1-p5 (bench/results/eval).
 eval: $(STAMP) $(DATA)/dataset.json

@@ -53,6 +53,7 @@ class HeadsetClient:
         handedness: Literal["right", "left"] = "right",
         auth_token: str | None = None,
         ssl: ssl_module.SSLContext | None = None,
+        operator: str | None = None,
     ) -> None:
         self.url = url
         self.hello = Hello(
@@ -62,6 +63,7 @@ class HeadsetClient:
             role=role,
             handedness=handedness,
             auth_token=auth_token,
+            operator=operator,
         )
         self._ssl = ssl
         self.ws: ClientConnection | None = None

@@ -11,6 +11,8 @@ service glue costs on top of the computation.
     python bench/pipeline.py [--seconds 10] [--out bench/results/pipeline.json]
 
 Target (issue 2): p99 < 1 ms on this 2-core machine, and no frame without its intent at 120 Hz.
+Issue 22: with the per-operator adapter on (a refit in a worker process after every trial), p50 and
+p99 within 5 % of adaptation off, measured in the same run (the ``adapt`` section).
 """
 
 from __future__ import annotations
@@ -42,33 +44,42 @@ from bench._machine import write_result  # noqa: E402
 SCENE = ROOT / "configs" / "scenes" / "tabletop.yaml"
 
 
-def frames_at(rate: float, seconds: float) -> list[Frame]:
+def frames_at(rate: float, seconds: float, events: bool = False) -> list[Any]:
+    """Scripted pick-and-places at ``rate``: their frames (and, with ``events``, their grasps and
+    releases, so that an adapting model refits after each trial), ``seconds`` of frames."""
     scene = load_scene(SCENE)
-    pairs = list(zip(scene.object_ids, scene.slot_ids, strict=True)) * 4
-    frames = [m for m in scripted_trials(scene, pairs, rate_hz=rate) if isinstance(m, Frame)]
-    return frames[: int(rate * seconds)]
+    pairs = list(zip(scene.object_ids, scene.slot_ids, strict=True)) * 8
+    out, frames = [], 0
+    for m in scripted_trials(scene, pairs, rate_hz=rate):
+        if isinstance(m, Frame):
+            if frames >= int(rate * seconds):
+                break
+            frames += 1
+        elif not events:
+            continue
+        out.append(m)
+    return out
 
 
-async def client_main(url: str, rate: float, seconds: float) -> None:
+async def client_main(url: str, rate: float, seconds: float, events: bool, operator: str | None) -> None:
     """Runs in the client process: stream frames at ``rate`` and count the intents that come back."""
     from ahead.client import HeadsetClient
 
-    frames = frames_at(rate, seconds)
-    payloads = [f.model_dump_json(exclude_none=True) for f in frames]
-    async with HeadsetClient(url, client="bench", tracking_hz=rate) as client:
+    messages = frames_at(rate, seconds, events)
+    payloads = [(isinstance(m, Frame), m.model_dump_json(exclude_none=True)) for m in messages]
+    sent = 0
+    async with HeadsetClient(url, client="bench", tracking_hz=rate, operator=operator) as client:
         start = time.perf_counter()
-        for i, p in enumerate(payloads):
-            await asyncio.sleep(max(0.0, start + i / rate - time.perf_counter()))
+        for is_frame, p in payloads:
+            if is_frame:
+                await asyncio.sleep(max(0.0, start + sent / rate - time.perf_counter()))
+                sent += 1
             await client.send(p)
         with contextlib.suppress(TimeoutError):  # a lost intent is counted below, not raised
-            await client.wait_for_intents(len(payloads), timeout=5.0)
+            await client.wait_for_intents(sent, timeout=5.0)
     print(
         json.dumps(
-            {
-                "sent": len(payloads),
-                "intents": len(client.received.intents),
-                "errors": len(client.received.errors),
-            }
+            {"sent": sent, "intents": len(client.received.intents), "errors": len(client.received.errors)}
         )
     )
 
@@ -116,13 +127,21 @@ def baseline_us(frames: list[Frame], rate: float | None) -> np.ndarray:
     return np.array(out) / 1e3
 
 
-async def run_rate(rate: float, seconds: float, record_dir: Path) -> dict[str, Any]:
+async def run_rate(
+    rate: float,
+    seconds: float,
+    record_dir: Path,
+    overrides: dict[str, Any] | None = None,
+    operator: str | None = None,
+) -> dict[str, Any]:
+    """One service run; with ``operator`` the client also sends the trials' events under that name."""
     from ahead.server import Service
 
     config = load_config(
         ROOT / "configs" / "default.yaml",
-        {"server.port": 0, "scene": str(SCENE), "recording.dir": str(record_dir)},
+        {"server.port": 0, "scene": str(SCENE), "recording.dir": str(record_dir), **(overrides or {})},
     )
+    extra = ["--operator", operator] if operator else []
     async with Service(config) as service:
         proc = await asyncio.create_subprocess_exec(
             sys.executable,
@@ -133,6 +152,7 @@ async def run_rate(rate: float, seconds: float, record_dir: Path) -> dict[str, A
             str(rate),
             "--seconds",
             str(seconds),
+            *extra,
             stdout=subprocess.PIPE,
             cwd=ROOT,
         )
@@ -159,9 +179,11 @@ def main() -> int:
     ap.add_argument("--out", type=Path, default=ROOT / "bench" / "results" / "pipeline.json")
     ap.add_argument("--client", help=argparse.SUPPRESS)
     ap.add_argument("--rate", type=float, help=argparse.SUPPRESS)
+    ap.add_argument("--operator", help=argparse.SUPPRESS)
+    ap.add_argument("--adapt-seconds", type=float, default=30.0, help="streaming time per adapt on/off run")
     args = ap.parse_args()
     if args.client:
-        asyncio.run(client_main(args.client, args.rate, args.seconds))
+        asyncio.run(client_main(args.client, args.rate, args.seconds, bool(args.operator), args.operator))
         return 0
 
     hot = baseline_us(frames_at(60.0, args.seconds), None)[60:]
@@ -175,12 +197,37 @@ def main() -> int:
             row["baseline_paced_p99_us"] = round(float(np.percentile(paced, 99)), 1)
             row["p50_vs_paced_baseline"] = round(row["p50_us"] / row["baseline_paced_p50_us"], 2)
             rows.append(row)
+        # Issue 22: the per-operator adapter must not slow the frame path. The learned model with its
+        # fusion gate at 90 Hz, trials with their grasps and releases under an operator name (a refit
+        # in the worker after every trial), adaptation on vs off, alternated twice in this run.
+        adapt: dict[str, list[dict[str, Any]]] = {"on": [], "off": []}
+        for rep in range(2):
+            for mode in ("on", "off"):
+                ops = Path(tmp) / f"operators-{rep}-{mode}"
+                overrides = {"intent.adapt": mode == "on", "intent.adapt_dir": str(ops)}
+                row = asyncio.run(run_rate(90.0, args.adapt_seconds, Path(tmp), overrides, operator="bench"))
+                row["refits_kept"] = (ops / "bench.npz").exists()
+                adapt[mode].append(row)
+    adapt_summary = {
+        mode: {
+            "p50_us": round(float(np.mean([r["p50_us"] for r in runs])), 1),
+            "p99_us": round(float(np.mean([r["p99_us"] for r in runs])), 1),
+            "frames_without_intent": sum(r["frames_without_intent"] for r in runs),
+        }
+        for mode, runs in adapt.items()
+    }
+    adapt_summary["p50_on_vs_off"] = round(adapt_summary["on"]["p50_us"] / adapt_summary["off"]["p50_us"], 3)
+    adapt_summary["p99_on_vs_off"] = round(adapt_summary["on"]["p99_us"] / adapt_summary["off"]["p99_us"], 3)
+    adapt_summary["within_5_percent"] = (
+        max(adapt_summary["p50_on_vs_off"], adapt_summary["p99_on_vs_off"]) <= 1.05
+    )
     result = {
-        "benchmark": "pipeline: frame received -> intent sent (nearest, recording on)",
+        "benchmark": "pipeline: frame received -> intent sent (default config: ahead model, recording on)",
         "machine": f"{platform.machine()} {os.cpu_count()} cores, python {platform.python_version()}",
         "seconds_per_rate": args.seconds,
         "baseline_direct_compute_back_to_back": {"p50_us": round(hot_p50, 1), "p99_us": round(hot_p99, 1)},
         "rates": rows,
+        "adapt": {"runs": adapt, "summary": adapt_summary, "seconds_per_run": args.adapt_seconds},
         "target": {"p99_us_below": 1000, "frames_without_intent_at_120hz": 0},
         "meets_target": all(r["p99_us"] < 1000 for r in rows) and rows[-1]["frames_without_intent"] == 0,
         "date": time.strftime("%Y-%m-%d %H:%M:%S"),
@@ -199,6 +246,12 @@ def main() -> int:
         )
     print(
         f"target p99 < 1000 us and nothing lost at 120 Hz: {'met' if result['meets_target'] else 'NOT met'}"
+    )
+    a = adapt_summary
+    print(
+        f"adaptation on vs off at 90 Hz (mean of 2 runs each): p50 {a['on']['p50_us']:.0f} vs "
+        f"{a['off']['p50_us']:.0f} us ({a['p50_on_vs_off']:.3f}x), p99 {a['on']['p99_us']:.0f} vs "
+        f"{a['off']['p99_us']:.0f} us ({a['p99_on_vs_off']:.3f}x); within 5 %: {a['within_5_percent']}"
     )
     write_result(args.out, result)
     return 0

@@ -32,7 +32,12 @@ def make_config(tmp_path: Path) -> Callable[..., AheadConfig]:
     def make(**overrides: Any) -> AheadConfig:
         base = {"server.port": 0, "recording.dir": str(tmp_path / "recordings"), "scene": str(TABLETOP)}
         base.update({k.replace("__", "."): v for k, v in overrides.items()})
-        return load_config(ROOT / "configs" / "default.yaml", base)
+        config = load_config(ROOT / "configs" / "default.yaml", base)
+        if config.intent.get("type") == "ahead" and "intent.adapt_dir" not in base:
+            # a named operator's adapter goes under tmp_path, never into the checkout
+            base["intent.adapt_dir"] = str(tmp_path / "operators")
+            config = load_config(ROOT / "configs" / "default.yaml", base)
+        return config
 
     return make
 

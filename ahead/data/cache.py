@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import hashlib
 import json
+import os
 from pathlib import Path
 
 import numpy as np
@@ -51,7 +52,9 @@ def cached_windows(
         episodes, frames=frames, seconds=seconds, stride=stride, max_gap_s=max_gap_s, progress=progress
     )
     path.parent.mkdir(exist_ok=True)
-    tmp = path.with_suffix(".tmp.npz")
+    # One temporary file per writer: two trainings started side by side (`make weights`) both build
+    # the cache, and the second must not rename the first one's file away under it.
+    tmp = path.with_name(f"{path.stem}.{os.getpid()}.tmp.npz")
     np.savez(tmp, **windows.arrays())
     tmp.replace(path)  # a crash mid-write never leaves a truncated cache behind
     (path.parent / "README.json").write_text(

@@ -144,6 +144,13 @@ def add_parsers(sub: Any) -> None:
     held.add_argument("--goal", type=Path, default=Path("weights/goal.json"), help="goal parameters")
     held.add_argument("--learned", action="append", default=[], metavar="NAME=OBJECT.pt,SLOT.pt")
     held.add_argument(
+        "--fused",
+        action="append",
+        default=[],
+        metavar="NAME=OBJECT.pt,SLOT.pt,FUSION.json",
+        help="a learned pair through a fusion gate (`ahead fusion fit`), as the `ahead` plugin serves it",
+    )
+    held.add_argument(
         "--smooth-s",
         type=float,
         default=0.05,
@@ -180,7 +187,16 @@ def add_parsers(sub: Any) -> None:
         "--thresholds-from", metavar="NAME", help="the set the thresholds come from (a validation set)"
     )
     held.add_argument("--no-progress", action="store_true")
-    for p in (goal, held):
+    fusion = sub.add_parser("fusion", help="the distance-gated fusion of a learned model with the goal cues")
+    fusub = fusion.add_subparsers(dest="fusion_command", required=True, metavar="ACTION")
+    ffit = fusub.add_parser("fit", help="fit the gate on people no model trained on (a validation set)")
+    ffit.add_argument("--dataset", type=Path, action="append", required=True, help="repeatable")
+    ffit.add_argument("--learned", required=True, metavar="OBJECT.pt,SLOT.pt", help="the models it gates")
+    ffit.add_argument(
+        "--goal", type=Path, default=Path("weights/goal.json"), help="goal parameters: the floor"
+    )
+    ffit.add_argument("--out", type=Path, default=Path("weights/fusion.json"))
+    for p in (goal, held, fusion):
         p.set_defaults(func=run)
 
 
@@ -190,8 +206,25 @@ def _windows(path: Path, progress: bool) -> Any:
     return cached_windows(path, frames=30, seconds=0.5, stride=1, max_gap_s=0.1, progress=progress)
 
 
+def _checkpoints(item: str, flag: str, count: int = 2) -> tuple[str, list[Path]]:
+    name, value = _pair(item, flag)
+    files = [Path(f) for f in value.split(",")]
+    if len(files) != count:
+        what = "the object and the slot checkpoint" + (" and the fusion file" if count == 3 else "")
+        raise ConfigError(f"{flag} {item!r}: give {what}, comma-separated")
+    for f in files:
+        if not f.is_file():
+            raise ConfigError(f"{flag} {item!r}: {f} does not exist")
+    return name, files
+
+
 def _methods(
-    *, goal: Path | None, learned: list[str], flag: str = "--learned", smooth_s: float = 0.05
+    *,
+    goal: Path | None,
+    learned: list[str],
+    flag: str = "--learned",
+    smooth_s: float = 0.05,
+    fused: list[str] | None = None,
 ) -> dict[str, Predictor]:
     """The predictors to score, name -> :data:`~ahead.eval.heldout.Predictor`: Nearest, the goal
     baseline (with ``goal``'s parameters), then each learned ``NAME=OBJECT.pt,SLOT.pt`` of ``learned``
@@ -203,17 +236,33 @@ def _methods(
         if not goal.is_file():
             raise ConfigError(f"--goal {goal}: no such file (fit one with `ahead goal fit`)")
         methods["goal"] = goal_predictor(goal)
+    raw: dict[tuple[Path, Path], Predictor] = {}  # one forward pass per model pair, however many users
+
+    def model_probs(files: list[Path]) -> Predictor:
+        from ahead.eval.fusefit import memoized
+
+        key = (files[0], files[1])
+        if key not in raw:
+            raw[key] = memoized(learned_predictor({"object": files[0], "slot": files[1]}, 0.0))
+        return raw[key]
+
     for item in learned:
-        name, value = _pair(item, flag)
-        files = value.split(",")
-        if len(files) != 2:
-            raise ConfigError(f"{flag} {item!r}: give the object and the slot checkpoint, comma-separated")
-        for f in files:
-            if not Path(f).is_file():
-                raise ConfigError(f"{flag} {item!r}: {f} does not exist")
+        name, files = _checkpoints(item, flag)
         if name in methods:
             raise ConfigError(f"{flag} {item!r}: the name {name!r} is taken")
-        methods[name] = learned_predictor({"object": Path(files[0]), "slot": Path(files[1])}, smooth_s)
+        from ahead.eval.fusefit import smoothed
+
+        methods[name] = smoothed(model_probs(files), smooth_s)
+    for item in fused or []:
+        from ahead.eval.fusefit import fused_predictor
+
+        name, files = _checkpoints(item, "--fused", 3)
+        if name in methods:
+            raise ConfigError(f"--fused {item!r}: the name {name!r} is taken")
+        try:
+            methods[name] = fused_predictor(model_probs(files[:2]), files[2], smooth_s)
+        except ValueError as exc:
+            raise ConfigError(f"--fused {item!r}: {exc}") from None
     return methods
 
 
@@ -241,6 +290,8 @@ def run(args: argparse.Namespace) -> int:
         model.save(args.out)
         print(f"wrote {args.out}: object {model.object}, slot {model.slot}")
         return 0
+    if args.command == "fusion":
+        return _fusion_fit(args)
     from ahead.eval.heldout import evaluate_sets
 
     names = [_pair(item, "--set")[0] for item in args.sets]
@@ -250,7 +301,7 @@ def run(args: argparse.Namespace) -> int:
         raise ConfigError(f"--families: {unknown} are not among the --set names ({', '.join(names)})")
     if args.min_bin_windows < 1:
         raise ConfigError(f"--min-bin-windows {args.min_bin_windows}: give at least 1")
-    methods = _methods(goal=args.goal, learned=args.learned, smooth_s=args.smooth_s)
+    methods = _methods(goal=args.goal, learned=args.learned, smooth_s=args.smooth_s, fused=args.fused)
     primary = args.primary or next((m for m in methods if m not in ("nearest", "goal")), "goal")
     if primary not in methods:
         raise ConfigError(f"--primary {primary!r}: not one of the methods ({', '.join(methods)})")
@@ -285,4 +336,32 @@ def run(args: argparse.Namespace) -> int:
             source=f"{args.out / 'metrics.json'} ({primary} on {source}, ahead heldout)",
         )
         print(f"thresholds of {primary} on {source} written to {args.write_config}: {json.dumps(limits)}")
+    return 0
+
+
+def _fusion_fit(args: argparse.Namespace) -> int:
+    from ahead.core.goal import GoalModel
+    from ahead.data.windows import WindowSet
+    from ahead.eval.fusefit import fit_fusion_model
+    from ahead.eval.heldout import learned_predictor
+
+    _, files = _checkpoints(f"gate={args.learned}", "--learned")
+    if not args.goal.is_file():
+        raise ConfigError(f"--goal {args.goal}: no such file (fit one with `ahead goal fit`)")
+    parts = [_windows(d, True) for d in args.dataset]
+    windows = parts[0] if len(parts) == 1 else WindowSet.concat(parts)
+    probs = learned_predictor({"object": files[0], "slot": files[1]}, 0.0)
+    model = fit_fusion_model(
+        windows,
+        probs,
+        GoalModel.load(args.goal),
+        source=",".join(map(str, args.dataset)),
+        models={"object": str(files[0]), "slot": str(files[1]), "goal": str(args.goal)},
+    )
+    args.out.parent.mkdir(parents=True, exist_ok=True)
+    model.save(args.out)
+    print(
+        f"wrote {args.out} ({model.about['object']['windows']} object and "
+        f"{model.about['slot']['windows']} slot windows)"
+    )
     return 0

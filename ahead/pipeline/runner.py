@@ -5,7 +5,8 @@
     change_scene / move_objects
     frame(FrameIn)      resample -> transform -> intent -> controller -> arm; sink: transitions,
                         then the prediction, then the arm's state when one is due
-    event / select      the interface's grasp or release -> controller -> session state
+    event / select      the interface's grasp or release -> controller -> the intent model's
+                        outcome (the phase's true target) -> session state
 
 Everything for one input runs in the caller's task, under a lock that keeps inputs in order: a frame
 goes from the socket reader through every stage and out of the socket in one turn of the event loop
@@ -83,9 +84,10 @@ class Pipeline:
 
     # ------------------------------------------------------------------ explicit calls
 
-    async def start_session(self, session_id: str, mirror: bool) -> None:
+    async def start_session(self, session_id: str, mirror: bool, operator: str | None = None) -> None:
+        """A controller connected; ``operator`` (``hello.operator``) names who operates, None: unknown."""
         async with self._lock:
-            await self._guarded(self._start, session_id, mirror)
+            await self._guarded(self._start, session_id, mirror, operator)
 
     async def end_session(self) -> None:
         """The controller left: the arm holds, the state starts over. Runs to the end even when a
@@ -138,8 +140,8 @@ class Pipeline:
 
     # ------------------------------------------------------------------ the steps
 
-    async def _start(self, session_id: str, mirror: bool) -> None:
-        self.state.start(session_id, mirror)
+    async def _start(self, session_id: str, mirror: bool, operator: str | None) -> None:
+        self.state.start(session_id, mirror, operator)
         self.resample.reset()
         self._call(self.intent.name, self.intent.start, self.state)
         if self.control is not None and self.arm is not None:
@@ -197,11 +199,13 @@ class Pipeline:
         await self._collected(collected)
 
     async def _interaction(self, interaction: Interaction) -> None:
-        # The controller sees the interaction before the session state applies it (it reads what was
-        # held and which slot was entered), then the state moves to the next phase.
+        # The controller and the intent model (the phase's outcome) see the interaction before the
+        # session state applies it (they read what was held and which slot was entered), then the
+        # state moves to the next phase.
         transitions: list[Transition] = []
         if self.control is not None:
             transitions = self._call(self.control.name, self.control.interaction, interaction)
+        self._call(self.intent.name, self.intent.outcome, interaction, self.state)
         self._call("session", self.state.apply, interaction)
         await self._transitions(transitions)
 

@@ -68,10 +68,25 @@ class IntentStage:
         self.interface = interface
 
     def start(self, state: SessionState) -> None:
-        """A new session, or a new scene: the model and the interface start afresh."""
+        """A new session, or a new scene: the model and the interface start afresh, and the model is
+        told who operates (the same operator again after a scene change)."""
         self.model.set_scene(state.scene)
         self.model.reset()
+        self.model.set_operator(state.operator)
         self.interface.reset()
+
+    def outcome(self, interaction: Interaction, state: SessionState) -> None:
+        """An interaction ends the session's phase (``state`` not yet moved on): tell the model which
+        candidate was the phase's true target. A grasp names the object; a release the slot it names
+        (the UI's execute), else the slot the held object last entered, else none; an abandon none."""
+        if interaction.kind == "grasp":
+            phase, target = Phase.OBJECT, interaction.id
+        elif interaction.kind == "release":
+            phase, target = Phase.SLOT, interaction.slot_id or state.slot_entry
+        else:
+            phase, target = state.phase, None
+        ids = state.scene.object_ids if phase is Phase.OBJECT else state.scene.slot_ids
+        self.model.outcome(phase, ids.index(target) if target is not None and target in ids else None)
 
     def predict(self, features: Features, palm: FloatArray, state: SessionState) -> Prediction:
         """``palm``: the window's newest palm in the headset world frame (the controller gates on it)."""

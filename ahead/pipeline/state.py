@@ -1,5 +1,5 @@
-"""The one owner of a session's state: the scene (headset and robot frames), the phase, the object
-held and the slot the held object entered.
+"""The one owner of a session's state: the scene (headset and robot frames), the operator, the phase,
+the object held and the slot the held object entered.
 
 Stages read it and never keep copies; it changes only through the explicit calls below, made by the
 pipeline in one place (session start and end, a scene change, a grasp or release, a slot entry).
@@ -23,6 +23,7 @@ class SessionState:
     robot_scene: RobotScene = field(init=False)
     session_id: str | None = None
     mirror: bool = False  # left-handed operator: windows are mirrored into the right-hand convention
+    operator: str | None = None  # who operates (hello.operator): the intent model adapts to them
     phase: Phase = Phase.OBJECT
     holding: str | None = None  # the object the operator holds (between its grasp and release)
     slot_entry: str | None = None  # the slot the held object last entered (a slot_entry event)
@@ -33,13 +34,14 @@ class SessionState:
 
     # ------------------------------------------------------------------ the explicit changes
 
-    def start(self, session_id: str, mirror: bool) -> None:
-        """A controller connected: a new session starts in the object phase, holding nothing."""
-        self.session_id, self.mirror = session_id, mirror
+    def start(self, session_id: str, mirror: bool, operator: str | None = None) -> None:
+        """A controller connected: a new session starts in the object phase, holding nothing.
+        ``operator`` names who operates (None: unknown); it lasts the session, scene changes included."""
+        self.session_id, self.mirror, self.operator = session_id, mirror, operator
         self._reset()
 
     def end(self) -> None:
-        self.session_id, self.mirror = None, False
+        self.session_id, self.mirror, self.operator = None, False, None
         self._reset()
 
     def set_scene(self, scene: Scene) -> None:

@@ -58,6 +58,27 @@ class IntentModel(ABC):
     def set_scene(self, scene: Scene) -> None:  # noqa: B027 - optional hook
         """The current scene (at start and whenever it changes): ids in scene order, world geometry."""
 
+    def set_operator(self, operator: str | None) -> None:  # noqa: B027 - optional hook
+        """Who operates this session (``hello.operator``, a name safe as a file name), or None when the
+        client did not say: a model that adapts to each operator keys what it learns on this name (and
+        may keep it for their next session); without one it adapts within the session only.
+
+        Called when a controller connects and again on a scene change (with the same operator), after
+        ``set_scene`` and ``reset``; on the event loop, so loading what was kept must be quick."""
+
+    def outcome(self, phase: Phase, index: int | None) -> None:  # noqa: B027 - optional hook
+        """The phase that just ended had candidate ``index`` (position in the session's candidates of
+        that phase, scene order) as its true target; None: it ended without one (abandoned), drop what
+        was gathered for it.
+
+        Called on the event path when a grasp (``Phase.OBJECT``) or a release (``Phase.SLOT``; None
+        when no slot is known) or an abandon ends the phase, before the session moves to the next
+        phase: keep it cheap (hand a refit to a worker). Raising fails the session like ``predict``."""
+
+    def close(self) -> None:  # noqa: B027 - optional hook
+        """The service stops: finish what must be kept (e.g. an operator's log being written) and
+        release workers. Called once, after the last frame."""
+
 
 class Interface(ABC):
     """How the operator tells the robot what to do, beyond the predictions.

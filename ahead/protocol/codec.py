@@ -20,6 +20,8 @@ _HINTS = {
     "joint_tracked": "send one flag per OpenXR joint (26), or leave the field out",
     "head": 'send {"position": [x, y, z], "rotation": [x, y, z, w]}',
     "protocol": 'send the version as "MAJOR.MINOR", e.g. "1.0"',
+    "operator": "send a name of at most 64 letters, digits, '_', '.' or '-' that starts with a letter "
+    "or digit, e.g. 'alice'",
 }
 
 

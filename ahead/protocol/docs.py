@@ -77,7 +77,7 @@ def _examples() -> list[BaseModel]:
     head = Pose(position=(0.0, 0.45, -0.65), rotation=(0.0, 0.0, 0.0, 1.0))
     joints = [(0.12, 0.12, -0.42)] * 26
     return [
-        Hello(protocol=PROTOCOL_VERSION, client="my-quest-app 0.3", tracking_hz=60, auth_token=None),
+        Hello(protocol=PROTOCOL_VERSION, client="my-quest-app 0.3", tracking_hz=60, operator="alice"),
         Frame(t=1234.5678, joints=joints, head=head),
         Event(t=1235.9, kind="grasp", object_id="red_box"),
         Event(t=1237.2, kind="slot_entry", slot_id="slot_3"),

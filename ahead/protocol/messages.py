@@ -16,13 +16,16 @@ from typing import Annotated, Literal
 
 from pydantic import AfterValidator, BaseModel, ConfigDict, Field
 
+from ahead.core.adapt import OPERATOR_NAME
+
 # 1.1 added data collection: the cue message and the trial_* event kinds.
 # 1.2 added robot control: intent.selected, controller.candidates, robot.state and robot.holding_id.
 # 1.3 added welcome.interface and welcome.dwell (a headset app shows the UI buttons or dwell progress)
 # and scene.objects[].tracked (perception).
-PROTOCOL_VERSION = "1.3"
+# 1.4 added hello.operator (the intent model adapts to each operator, issue 22).
+PROTOCOL_VERSION = "1.4"
 PROTOCOL_MAJOR = 1
-PROTOCOL_MINOR = 3
+PROTOCOL_MINOR = 4
 
 # Bounds that no real headset produces: a value outside them is a bug on the client, not motion.
 MAX_ABS_POSITION_M = 10.0
@@ -98,6 +101,15 @@ class Hello(_ClientMessage):
     handedness: Literal["right", "left"] = Field(
         default="right",
         description="the tracked hand; a left hand is mirrored into the right-hand convention",
+    )
+    operator: str | None = Field(
+        default=None,
+        pattern=OPERATOR_NAME.pattern,
+        description="who is operating (a stable name per person, e.g. 'alice'): the intent model adapts "
+        "to each operator and keeps what it learned for their next session; without it, it adapts within "
+        "the session only. Letters, digits and `_ . -`, at most 64 characters (it names a file on the "
+        "server); ignored for an observer (since 1.4)",
+        examples=["alice"],
     )
 
 

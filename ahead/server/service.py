@@ -203,6 +203,7 @@ class Service:
             await self._server.wait_closed()
             self._server = None
         await self.pipeline.drain()
+        self.intent.close()  # e.g. the adapter's last operator log reaches the disk
         if self.robot is not None:
             await self.robot.stop()
         for session in self._sessions.values():  # sessions cut short by shutdown
@@ -302,6 +303,7 @@ class Service:
                     "interface": self.interface.name,
                     "robot": self.robot.name if self.robot else "none",
                     "scene": str(self.config.scene or ""),
+                    "operator": hello.operator or "",  # since protocol 1.4; older recordings lack it
                 },
             )
         session = Session(session_id, hello, connection, recorder)
@@ -312,13 +314,16 @@ class Service:
         redacted = hello.model_copy(update={"auth_token": "<redacted>"}) if hello.auth_token else hello
         session.record("/hello", redacted)
         log.info(
-            "session %s: controller %r connected (recording to %s)",
+            "session %s: controller %r connected, operator %s (recording to %s)",
             session_id,
             hello.client,
+            hello.operator or "unnamed",
             recorder.path if recorder else "nowhere",
         )
         try:
-            await self.pipeline.start_session(session_id, mirror=hello.handedness == "left")
+            await self.pipeline.start_session(
+                session_id, mirror=hello.handedness == "left", operator=hello.operator
+            )
         except BaseException:
             await self.close_session(session)
             raise

@@ -13,6 +13,7 @@ import numpy as np
 import pytest
 from ahead_plugins.intent.nearest import NearestConfig, NearestIntent
 from ahead_plugins.interface.headset import HeadsetConfig, HeadsetInterface
+from ahead_plugins.interface.ui import UiConfig, UiInterface
 
 from ahead.control.controller import Transition
 from ahead.control.policy import PhaseThresholds, ThresholdsConfig
@@ -24,11 +25,11 @@ from ahead.core.transform import Features
 from ahead.errors import PluginError
 from ahead.motion.arm import ArmState
 from ahead.motion.goals import Goal, HoldGoal, HoverGoal
-from ahead.pipeline import EventIn, FrameIn, Pipeline, SessionState, StageFailed
+from ahead.pipeline import EventIn, FrameIn, Pipeline, SelectIn, SessionState, StageFailed
 from ahead.pipeline.stages import ArmStage, ControlStage, IntentStage, ResampleStage, TransformStage
-from ahead.plugins import PluginConfig, RobotPlugin
+from ahead.plugins import Interface, PluginConfig, RobotPlugin
 from ahead.protocol.convert import frame_to_sample
-from ahead.protocol.messages import Cue, Error, Event, Frame
+from ahead.protocol.messages import Cue, Error, Event, Frame, Select
 from ahead.synth.scripted import scripted_trials
 
 SCENE = Scene(
@@ -260,3 +261,93 @@ async def test_a_hover_goal_is_in_the_robot_frame() -> None:
     hover = next(g for g in arm.goals if isinstance(g, HoverGoal))
     tr = next(tr for k, tr in sink.out if k == "transition" and tr.goal is hover)
     assert np.allclose(hover.point, CAL.point_to_robot(tr.target))
+
+
+class OutcomeModel(NearestIntent):
+    """Nearest, noting the operator and each phase's outcome with the session's phase at the call."""
+
+    def __init__(self, state: SessionState | None = None, fail: bool = False) -> None:
+        super().__init__(NearestConfig())
+        self.state = state
+        self.fail = fail
+        self.calls: list[tuple[Any, ...]] = []
+
+    def set_operator(self, operator: str | None) -> None:
+        self.calls.append(("operator", operator))
+
+    def outcome(self, phase: Phase, index: int | None) -> None:
+        if self.fail:
+            raise RuntimeError("the adapter broke")
+        self.calls.append(("outcome", phase, index, self.state.phase if self.state else None))
+
+
+def outcome_pipeline(interface: Interface | None = None, fail: bool = False) -> tuple[Pipeline, OutcomeModel]:
+    state = SessionState(SCENE, CAL)
+    model = OutcomeModel(state, fail)
+    p = Pipeline(
+        state,
+        resample=ResampleStage(30, 0.5, 0.1),
+        transform=TransformStage(),
+        intent=IntentStage(model, interface or HeadsetInterface(HeadsetConfig())),
+        sink=Collected(),
+    )
+    return p, model
+
+
+async def test_the_operator_is_the_sessions_and_the_model_is_told_after_a_reset() -> None:
+    p, model = outcome_pipeline()
+    await p.start_session("s", mirror=False, operator="alice")
+    assert p.state.operator == "alice" and model.calls == [("operator", "alice")]
+    await p.change_scene(OTHER)  # the same operator goes on in the new scene
+    assert p.state.operator == "alice" and model.calls[-1] == ("operator", "alice")
+    await p.end_session()
+    assert p.state.operator is None
+    await p.start_session("t", mirror=False)
+    assert p.state.operator is None and model.calls[-1] == ("operator", None)
+
+
+async def test_each_phase_ends_with_its_true_target_before_the_session_moves_on() -> None:
+    p, model = outcome_pipeline()
+    await p.start_session("s", mirror=False, operator="alice")
+    messages = trial("b", "s2")
+    assert any(isinstance(m, Event) and m.kind == "slot_entry" and m.slot_id == "s2" for m in messages)
+    await feed(p, messages)
+    outcomes = [c for c in model.calls if c[0] == "outcome"]
+    # b is object 1 and s2 slot 1 in scene order; the state was still in the phase that ended
+    assert outcomes == [("outcome", Phase.OBJECT, 1, Phase.OBJECT), ("outcome", Phase.SLOT, 1, Phase.SLOT)]
+
+
+async def test_a_release_without_a_known_slot_and_an_abandon_have_no_target() -> None:
+    p, model = outcome_pipeline()
+    await p.start_session("s", mirror=False)
+    for m in (Event(t=1.0, kind="grasp", object_id="a"), Event(t=2.0, kind="release", object_id="a")):
+        await p.event(EventIn(m, 0))
+    await p.event(EventIn(Event(t=3.0, kind="grasp", object_id="b"), 0))
+    await p.event(EventIn(Event(t=4.0, kind="trial_redo"), 0))  # abandons the carry
+    assert [c[1:3] for c in model.calls if c[0] == "outcome"] == [
+        (Phase.OBJECT, 0),
+        (Phase.SLOT, None),
+        (Phase.OBJECT, 1),
+        (Phase.SLOT, None),
+    ]
+    assert p.state.phase is Phase.OBJECT
+
+
+async def test_a_ui_execute_names_its_slot_over_the_last_slot_entered() -> None:
+    p, model = outcome_pipeline(UiInterface(UiConfig()))
+    await p.start_session("s", mirror=False)
+    await p.select(SelectIn(Select(t=1.0, target="object", id="a"), 0))
+    await p.select(SelectIn(Select(t=1.1, target="object", id="a", action="execute"), 0))
+    await p.event(EventIn(Event(t=1.5, kind="slot_entry", slot_id="s1"), 0))
+    await p.select(SelectIn(Select(t=2.0, target="slot", id="s2"), 0))
+    await p.select(SelectIn(Select(t=2.1, target="slot", id="s2", action="execute"), 0))
+    assert [c[1:3] for c in model.calls if c[0] == "outcome"] == [(Phase.OBJECT, 0), (Phase.SLOT, 1)]
+
+
+async def test_a_failing_outcome_hook_is_the_intent_stages_failure() -> None:
+    p, _ = outcome_pipeline(fail=True)
+    await p.start_session("s", mirror=False, operator="alice")
+    with pytest.raises(StageFailed) as failed:
+        await p.event(EventIn(Event(t=1.0, kind="grasp", object_id="a"), 0))
+    assert failed.value.stage == "intent" and p.errors["intent"] == 1
+    assert p.state.phase is Phase.OBJECT  # the state did not move on past the failure

@@ -62,6 +62,8 @@ def windows() -> list[Features]:
 
 
 def plugin_for(models: Models, **extra: object) -> AheadIntent:
+    """The model alone (no fusion gate, no adaptation) unless ``extra`` says otherwise."""
+    extra = {"fusion": None, "adapt": False, **extra}
     config = AheadConfig(object_model=models[Phase.OBJECT][1], slot_model=models[Phase.SLOT][1], **extra)
     return AheadIntent(config)
 
@@ -126,7 +128,9 @@ def test_relative_paths_resolve_from_the_cwd_then_the_repository(
     monkeypatch.chdir(tmp_path)
     monkeypatch.setattr(learned, "ROOT", folder.parent)
     rel = Path(folder.name)
-    AheadIntent(AheadConfig(object_model=rel / "ahead-object.onnx", slot_model=rel / "ahead-slot.onnx"))
+    AheadIntent(
+        AheadConfig(object_model=rel / "ahead-object.onnx", slot_model=rel / "ahead-slot.onnx", fusion=None)
+    )
 
 
 def test_a_model_for_the_other_phase_is_refused(models: Models) -> None:

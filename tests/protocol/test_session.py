@@ -227,3 +227,30 @@ def test_one_event_or_select_from_a_jumped_clock_is_refused_and_later_ones_are_s
     select = json.dumps({"type": "select", "t": 1.02, "target": "slot", "id": "s1"})
     assert isinstance(r.receive(select, 0.0), Accepted)
     assert isinstance(r.receive(event(4.5, "release", object_id="a"), 0.0), Accepted)  # < 5 s: fine
+
+
+@pytest.mark.parametrize("name", ["alice", "Bob_2", "op.7-x", "a", "A" * 64])
+def test_an_operator_name_that_is_a_safe_file_name_is_accepted(name: str) -> None:
+    r = rules()
+    accepted = r.receive(hello(operator=name), 0.0)
+    assert isinstance(accepted, Accepted) and isinstance(accepted.message, Hello)
+    assert accepted.message.operator == name
+    assert r.hello is not None and r.hello.operator == name
+
+
+@pytest.mark.parametrize("name", ["", "../etc", ".hidden", "-x", "al ice", "a/b", "A" * 65, "alice\n", "é"])
+def test_an_operator_name_that_is_no_safe_file_name_is_a_field_error(name: str) -> None:
+    r = rules()
+    refused = r.receive(hello(operator=name), 0.0)
+    assert isinstance(refused, Rejected) and not refused.fatal
+    assert (refused.error.code, refused.error.field) == ("invalid_field", "operator")
+    assert "alice" in refused.error.message  # the hint shows a good name
+    assert r.state is State.AWAITING_HELLO  # a corrected hello is still welcome
+    assert isinstance(r.receive(hello(operator="alice"), 0.0), Accepted)
+
+
+def test_without_an_operator_the_hello_has_none_and_an_observer_may_name_one() -> None:
+    assert decode(hello()).operator is None  # type: ignore[union-attr]
+    r = rules()
+    assert isinstance(r.receive(hello(role="observer", operator="carol"), 0.0), Accepted)
+    assert r.role == "observer"

@@ -54,7 +54,7 @@ async def test_handshake_sends_welcome_then_scene(running_service: Any) -> None:
         scene = json.loads(await ws.recv())
         await ws.close()
     assert welcome["type"] == "welcome"
-    assert welcome["protocol"] == "1.3"  # a 1.0 client is served by a 1.3 server
+    assert welcome["protocol"] == "1.4"  # a 1.0 client is served by a 1.4 server
     assert welcome["mode"] == "serve"
     assert welcome["role"] == "controller"
     assert welcome["window"] == {"frames": 30, "seconds": 0.5}
@@ -193,7 +193,7 @@ async def test_unknown_major_version_is_refused(running_service: Any) -> None:
         ws = await open_raw(service.url, protocol="2.0")
         error = await next_of(ws, "error")
         assert error["code"] == "unsupported_version" and error["fatal"] is True
-        assert "1.3" in error["message"]
+        assert "1.4" in error["message"]
         with pytest.raises(ConnectionClosed) as closed:
             await ws.recv()
     assert closed.value.rcvd is not None and closed.value.rcvd.code == 1008
@@ -204,7 +204,7 @@ async def test_newer_minor_version_is_accepted(running_service: Any) -> None:
         ws = await open_raw(service.url, protocol="1.7")
         welcome = await next_of(ws, "welcome")
         await ws.close()
-    assert welcome["protocol"] == "1.3"
+    assert welcome["protocol"] == "1.4"
 
 
 async def test_rate_limit_drops_the_excess_and_keeps_the_connection(running_service: Any) -> None:

@@ -78,7 +78,7 @@ async def test_the_observer_page_shows_the_live_twin(running_service: Any, scene
             assert graph["objects"] == len(scene.objects), graph
             assert graph["slots"] == len(scene.slots), graph
             welcome = await page.evaluate("window.ahead.welcome")
-            assert welcome["role"] == "observer" and welcome["protocol"] == "1.3", welcome
+            assert welcome["role"] == "observer" and welcome["protocol"] == "1.4", welcome
 
             # a controller performs one pick-and-place; the observer receives what it receives
             async with HeadsetClient(service.url) as headset:

@@ -56,7 +56,7 @@ const ui = {
 /** A live client in `role`, bound to the page (the previous one closed). */
 function live(role, options = {}) {
   state.client?.close();
-  const client = new AheadClient({ url: params.ws || defaultUrl(location), token: params.token, role, ...options });
+  const client = new AheadClient({ url: params.ws || defaultUrl(location), token: params.token, operator: params.operator, role, ...options });
   client.on('state', (s) => {
     state.connection = s;
     state.connected = s === 'session';

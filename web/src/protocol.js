@@ -2,18 +2,19 @@
 // dispatch by message type, reconnect with back-off after a dropped socket.
 import { Emitter } from './emitter.js';
 export const VERSION = '0.1.0';
-export const PROTOCOL = '1.3';
+export const PROTOCOL = '1.4';
 const TYPES = ['welcome', 'scene', 'intent', 'controller', 'robot', 'cue', 'error'];
 // Fatal errors that a retry cannot fix: stop reconnecting and show them.
 const FINAL = new Set(['unsupported_version', 'auth_failed']);
 
 /**
- * Settings from the URL fragment: #token=...&ws=ws://host:port/ (ws: only for development), or
+ * Settings from the URL fragment: #token=...&ws=ws://host:port/ (ws: only for development),
+ * &operator=NAME (who operates: the server adapts its intent model to each operator, protocol 1.4), or
  * #replay=URL: play the recording timeline at URL (`ahead view`) instead of joining a live session.
  */
 export function fragmentParams(hash) {
   const params = new URLSearchParams((hash || '').replace(/^#/, ''));
-  return { token: params.get('token'), ws: params.get('ws'), replay: params.get('replay') };
+  return { token: params.get('token'), ws: params.get('ws'), replay: params.get('replay'), operator: params.get('operator') };
 }
 
 export function defaultUrl(loc) {
@@ -21,10 +22,11 @@ export function defaultUrl(loc) {
 }
 
 export class AheadClient extends Emitter {
-  constructor({ url, token = null, role = 'observer', trackingHz = 60, handedness = 'right', minDelay = 500, maxDelay = 10000 } = {}) {
+  constructor({ url, token = null, role = 'observer', trackingHz = 60, handedness = 'right', operator = null, minDelay = 500, maxDelay = 10000 } = {}) {
     super('ahead');
     this.url = url;
     this.token = token;
+    this.operator = operator;
     this.role = role;
     this.handedness = handedness;
     this.trackingHz = trackingHz;
@@ -49,6 +51,7 @@ export class AheadClient extends Emitter {
   hello() {
     const msg = { type: 'hello', protocol: PROTOCOL, client: `ahead-web ${VERSION}`, tracking_hz: this.trackingHz, role: this.role };
     if (this.role === 'controller') msg.handedness = this.handedness;
+    if (this.role === 'controller' && this.operator) msg.operator = this.operator;
     if (this.token) msg.auth_token = this.token;
     return msg;
   }

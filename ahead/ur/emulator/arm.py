@@ -292,4 +292,5 @@ def rotation_vector(rot: npt.ArrayLike) -> FloatArray:
     if s < 1e-12:
         return np.zeros(3)
     angle = 2.0 * math.atan2(s, w)
-    return np.array([x, y, z]) / s * angle
+    out: FloatArray = np.array([x, y, z]) / s * angle
+    return out

@@ -20,12 +20,14 @@ import numpy.typing as npt
 from pydantic import Field
 
 import ahead
-from ahead.core.goal import PhaseFilters
+from ahead.core.fusion import FusionModel
+from ahead.core.goal import PhaseFilters, softmax
 from ahead.core.intent import Phase
 from ahead.core.scene import MAX_ENTITIES, OBJECT_DIM, SLOT_DIM, Scene
 from ahead.core.transform import Features
 from ahead.errors import PluginError
 from ahead.plugins import IntentModel, PluginConfig
+from ahead_plugins.intent.adapting import Adapter
 
 FORMAT = "ahead-intent-onnx"
 VERSION = "1"
@@ -52,9 +54,25 @@ class AheadConfig(PluginConfig):
         description="time constant of the log-probability average over frames (0: none); 0.05 s cut "
         "the shipped models' Flip about 3x for -0.005 Top-1 on the validation set",
     )
+    fusion: Path | None = Field(
+        default=Path("weights/fusion.json"),
+        description="the distance-gated fusion of the model with the goal cues (`ahead fusion fit`); "
+        "null serves the model alone",
+    )
+    adapt: bool = Field(
+        default=True,
+        description="learn each operator while they work: refit the fusion gate after every finished "
+        "trial (in a worker process) and serve it while it beats the global gate on the operator's "
+        "left-out trials (docs/model.md)",
+    )
+    adapt_dir: Path = Field(
+        default=Path("operators"),
+        description="where each named operator's trials are kept (`hello.operator`.npz), so their next "
+        "session starts adapted; relative to the working directory",
+    )
 
 
-def resolve_model(path: Path, key: str) -> Path:
+def resolve_model(path: Path, key: str, fix: str | None = None) -> Path:
     """``path`` as given (relative to the working directory), else relative to the repository root."""
     tried = [Path(path)]
     if not tried[0].is_absolute():
@@ -63,10 +81,10 @@ def resolve_model(path: Path, key: str) -> Path:
         if candidate.is_file():
             return candidate
     where = " or ".join(str(p) for p in tried)
-    raise PluginError(
-        f"intent.{key}: no model at {where}; train and export with `ahead train` / `ahead export`, "
-        f"or set intent.{key} to an exported .onnx file"
+    fix = fix or (
+        f"train and export with `ahead train` / `ahead export`, or set intent.{key} to an exported .onnx file"
     )
+    raise PluginError(f"intent.{key}: no model at {where}; {fix}")
 
 
 class _Model:
@@ -200,6 +218,23 @@ class AheadIntent(IntentModel):
                 resolve_model(config.slot_model, "slot_model"), "slot_model", Phase.SLOT, config.threads
             ),
         }
+        self.adapter: Adapter | None = None
+        if config.fusion is not None or config.adapt:
+            fusion = FusionModel()  # without a fitted gate, adaptation starts from the model alone
+            if config.fusion is not None:
+                path = resolve_model(
+                    config.fusion,
+                    "fusion",
+                    f"fit one with `ahead fusion fit --out {config.fusion}`, or set intent.fusion to null "
+                    "to serve the model alone",
+                )
+                try:
+                    fusion = FusionModel.load(path)
+                except (ValueError, KeyError, TypeError) as exc:
+                    raise PluginError(f"intent.fusion: {exc}") from None
+            self.adapter = Adapter(fusion, adapt=config.adapt, directory=config.adapt_dir)
+        self._counts = {Phase.OBJECT: 0, Phase.SLOT: 0}
+        self._ids: tuple[tuple[str, ...], tuple[str, ...]] = ((), ())
 
     def predict(self, features: Features, phase: Phase) -> npt.NDArray[np.float64]:
         entities, mask = features.candidates(phase)
@@ -218,12 +253,34 @@ class AheadIntent(IntentModel):
                 f"intent.{phase.value}_model {model.path} gave probabilities summing to {total}"
             )
         probs /= total
+        if self.adapter is not None:
+            scores = self.adapter.scores(phase, probs, features.hand, features.head, entities[mask, :3])
+        else:
+            scores = np.log(np.maximum(probs, 1e-12))
         if self.smooth_s > 0:
-            probs = self.filters.update(phase.value, features.t, np.log(np.maximum(probs, 1e-12)))
-        return probs
+            return self.filters.update(phase.value, features.t, scores)
+        out: npt.NDArray[np.float64] = softmax(scores) if self.adapter is not None else probs
+        return out
 
     def reset(self) -> None:
         self.filters.reset()
 
     def set_scene(self, scene: Scene) -> None:
         self.reset()  # the averaged evidence was about the old candidates
+        counts = {Phase.OBJECT: len(scene.object_ids), Phase.SLOT: len(scene.slot_ids)}
+        ids = (scene.object_ids, scene.slot_ids)
+        if self.adapter is not None and ids != self._ids:
+            self.adapter.discard()  # windows of an unfinished trial among other candidates
+        self._counts, self._ids = counts, ids
+
+    def set_operator(self, operator: str | None) -> None:
+        if self.adapter is not None:
+            self.adapter.set_operator(operator)
+
+    def outcome(self, phase: Phase, index: int | None) -> None:
+        if self.adapter is not None:
+            self.adapter.outcome(phase, index, self._counts[phase])
+
+    def close(self) -> None:
+        if self.adapter is not None:
+            self.adapter.close()
