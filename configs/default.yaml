@@ -36,7 +36,7 @@ calibration:             # headset world -> robot base, see docs/protocol.md "Fr
   translation: [0.6, 0.0, 0.0]
   rotation: [0.0, 0.0, 1.0, 0.0]
 thresholds:              # from `ahead eval --write-config`; read by the controller
-  object: {d_top1: 0.175, d_top3: 0.325}
+  object: {d_top1: 0.175, d_top3: 0.375}
   slot: {d_top1: 0.175, d_top3: 0.325}
   source: "bench/results/heldout/metrics.json (ahead on val, ahead heldout)"
 perception: null         # ArUco object tracking (docs/perception.md), off by default; for a real table:

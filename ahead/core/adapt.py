@@ -39,7 +39,9 @@ class AdaptConfig:
 
     l2: float = 0.02  # pull towards the global gate (per weight, against the mean log-loss per window)
     min_trials: int = 3  # finished trials of a phase before an adapted gate may be applied
-    margin: float = 0.0  # Top-1 the refit must gain on left-out trials to be applied
+    # Top-1 the refit must gain on left-out trials to be applied: with 0, mind-changers (fam-mind) lost
+    # 0.021 on trials 11-20 to refits that won their left-out trials by chance; 0.02 halved that
+    margin: float = 0.02
     max_trials: int = 60  # trials kept per operator (the newest)
     max_folds: int = 10  # left-out folds of whole trials; one trial per fold up to this many trials
     windows_per_trial: int = 40  # windows kept per phase of a trial (evenly spaced)
@@ -136,6 +138,10 @@ class OperatorLog:
 
     name: str | None = None
     trials: dict[str, list[PhaseTrial]] = field(default_factory=lambda: {p: [] for p in PHASES})
+
+    def snapshot(self) -> OperatorLog:
+        """A copy that later ``add`` calls do not change (the trials themselves are immutable)."""
+        return OperatorLog(self.name, {p: list(t) for p, t in self.trials.items()})
 
     def add(self, phase: str, trial: PhaseTrial, max_trials: int) -> None:
         kept = self.trials[phase]

@@ -182,8 +182,11 @@ def gate_basis(r: npt.ArrayLike, knots: tuple[float, ...] = KNOTS_M) -> FloatArr
     """Hat functions (..., K) of the distance ``r`` (...,): each row sums to 1 (clipped at the ends)."""
     k = np.asarray(knots, dtype=np.float64)
     x = np.clip(np.asarray(r, dtype=np.float64), k[0], k[-1])
-    eye = np.eye(len(k))
-    out: FloatArray = np.stack([np.interp(x, k, eye[j]) for j in range(len(k))], axis=-1)
+    lo = np.clip(np.searchsorted(k, x, side="right") - 1, 0, len(k) - 2)
+    t = (x - k[lo]) / (k[lo + 1] - k[lo])  # 0..1 between knot lo and lo + 1
+    out: FloatArray = np.zeros((*x.shape, len(k)))
+    np.put_along_axis(out, lo[..., None], (1.0 - t)[..., None], axis=-1)
+    np.put_along_axis(out, lo[..., None] + 1, t[..., None], axis=-1)
     return out
 
 

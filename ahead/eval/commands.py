@@ -345,7 +345,14 @@ def _fusion_fit(args: argparse.Namespace) -> int:
     from ahead.eval.fusefit import fit_fusion_model
     from ahead.eval.heldout import learned_predictor
 
-    _, files = _checkpoints(f"gate={args.learned}", "--learned")
+    files = [Path(f) for f in args.learned.split(",")]
+    if len(files) != 2:
+        raise ConfigError(
+            f"--learned {args.learned!r}: give the object and the slot checkpoint, comma-separated"
+        )
+    for f in files:
+        if not f.is_file():
+            raise ConfigError(f"--learned: {f} does not exist (train one with `ahead train`)")
     if not args.goal.is_file():
         raise ConfigError(f"--goal {args.goal}: no such file (fit one with `ahead goal fit`)")
     parts = [_windows(d, True) for d in args.dataset]

@@ -11,6 +11,8 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
+import numpy.typing as npt
 import torch
 from pydantic import BaseModel, ConfigDict, Field
 from torch import Tensor
@@ -36,7 +38,9 @@ class AugmentConfig(BaseModel):
 class Tensors:
     """Zero-copy torch views of a WindowSet and the batch preparation (augmentation) on them."""
 
-    def __init__(self, windows: WindowSet) -> None:
+    def __init__(self, windows: WindowSet, weight: npt.NDArray[np.float32] | None = None) -> None:
+        """``weight`` (W,): each window's loss weight (None: all 1)."""
+        self.weight = torch.from_numpy(weight) if weight is not None else None
         self.hand = torch.from_numpy(windows.hand)
         self.head = torch.from_numpy(windows.head)
         self.objects = torch.from_numpy(windows.objects)
@@ -69,7 +73,7 @@ class Tensors:
                     objects, object_mask, object_target, gen
                 )
                 slots, slot_mask, slot_target = permute_candidates(slots, slot_mask, slot_target, gen)
-        return {
+        out = {
             "hand": hand,
             "head": head,
             "objects": objects,
@@ -80,6 +84,27 @@ class Tensors:
             "slot_target": slot_target,
             "pre": self.pre[idx],
         }
+        if self.weight is not None:
+            out["weight"] = self.weight[idx]
+        return out
+
+
+def near_weights(
+    windows: WindowSet, target: str, weight: float, band: tuple[float, float]
+) -> npt.NDArray[np.float32] | None:
+    """Loss weights (W,): ``weight`` where the palm is ``band`` metres from the window's true target
+    (the object before the grasp, the slot after it; ``target`` "unified" takes each window's own)."""
+    if weight == 1.0:
+        return None
+    pre = windows.phase == WindowPhase.PRE_GRASP
+    if target == "object":
+        d = windows.dist_object
+    elif target == "slot":
+        d = windows.dist_slot
+    else:
+        d = np.where(pre, windows.dist_object, windows.dist_slot)
+    near = (d >= band[0]) & (d < band[1])
+    return np.where(near, weight, 1.0).astype(np.float32)
 
 
 def rotate_yaw(points: Tensor, yaw: Tensor) -> Tensor:
@@ -105,8 +130,16 @@ def permute_candidates(
 
 
 def batch_loss(net: IntentNet | UnifiedNet, b: dict[str, Tensor]) -> tuple[Tensor, Tensor, int]:
-    """Summed cross-entropy, number of correct Top-1 predictions, and windows in the batch."""
-    ce = torch.nn.functional.cross_entropy
+    """Summed cross-entropy (each window times its ``weight`` where the batch has one), number of
+    correct Top-1 predictions, and windows in the batch."""
+    weight = b.get("weight")
+
+    def ce(logits: Tensor, target: Tensor, reduction: str = "sum", rows: Tensor | None = None) -> Tensor:
+        loss = torch.nn.functional.cross_entropy(logits, target, reduction="none")
+        if weight is not None:
+            loss = loss * (weight if rows is None else weight[rows])
+        return loss.sum()
+
     n = int(b["hand"].shape[0])
     if isinstance(net, UnifiedNet):
         encoded = net.hand(b["hand"], b["head"])
@@ -119,7 +152,7 @@ def batch_loss(net: IntentNet | UnifiedNet, b: dict[str, Tensor]) -> tuple[Tenso
         ):
             if bool(rows.any()):
                 logits = branch(encoded[rows], b[ent][rows], b[mask][rows]).float()
-                loss = loss + ce(logits, b[tgt][rows], reduction="sum")
+                loss = loss + ce(logits, b[tgt][rows], rows=rows)
                 correct = correct + (logits.argmax(1) == b[tgt][rows]).sum()
         return loss, correct, n
     target = net.args.target

@@ -41,7 +41,7 @@ from tqdm import tqdm
 
 from ahead.data.windows import WindowSet
 from ahead.errors import ConfigError
-from ahead.model.batches import AugmentConfig, Tensors, batch_loss
+from ahead.model.batches import AugmentConfig, Tensors, batch_loss, near_weights
 from ahead.model.calibrate import calibrate
 from ahead.model.checkpoint import save_checkpoint
 from ahead.model.distributed import Dist, single
@@ -254,7 +254,8 @@ class _Run:
         if config.threads is not None:
             torch.set_num_threads(config.threads)
         self.plan = _plan(config, windows)
-        self.tensors = Tensors(windows)
+        target = str(config.model.target) if config.model.kind != "unified" else "unified"
+        self.tensors = Tensors(windows, near_weights(windows, target, config.near_weight, config.near_band_m))
         self.data = fingerprint(windows)
         self.net = build(config.model)
         if config.init is not None:

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import BaseModel, ConfigDict, Field, field_validator
 
 from ahead.model.batches import AugmentConfig
 from ahead.model.distributed import Device
@@ -71,3 +71,19 @@ class TrainConfig(_Strict):
         description="the encoder's learning rate as a fraction of lr (0 freezes it): fine-tuning on a "
         "little data moves the decision layers and keeps the features",
     )
+    near_weight: float = Field(
+        default=1.0,
+        ge=1.0,
+        description="loss weight of the windows whose palm is `near_band_m` from the true target (1: all "
+        "windows equal); issue 22: where the commit is decided and the learned model lost to goal",
+    )
+    near_band_m: tuple[float, float] = Field(
+        default=(0.10, 0.35), description="[from, to) metres from the palm to the phase's true target"
+    )
+
+    @field_validator("near_band_m")
+    @classmethod
+    def _band(cls, v: tuple[float, float]) -> tuple[float, float]:
+        if not 0.0 <= v[0] < v[1]:
+            raise ValueError(f"give [from, to) metres with 0 <= from < to, e.g. [0.10, 0.35]; got {list(v)}")
+        return v

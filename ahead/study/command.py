@@ -37,15 +37,24 @@ def _one(args: tuple[AheadConfig, str, list[str], int, int]) -> list[dict[str, A
 
 
 def run_study(
-    config: AheadConfig, *, participants: int, trials: int, jobs: int, out: Path, seed: int = 1000
+    config: AheadConfig,
+    *,
+    participants: int,
+    trials: int,
+    jobs: int,
+    out: Path,
+    seed: int = 1000,
+    population: str = "random",
 ) -> dict[str, Any]:
-    """Run every participant x condition; returns (and writes) the results."""
+    """Run every participant x condition; returns (and writes) the results. ``population``: random,
+    broad or a held-out family (``ahead.synth.participants.FAMILIES``)."""
     if participants < 2:
         raise ValueError("a within-subject study needs at least 2 participants (the paper had 15)")
     if not 1 <= trials <= 6:
         raise ValueError("trials: the study layout has 6 object -> slot pairs; choose 1 to 6")
     out.mkdir(parents=True, exist_ok=True)
-    who = [f"random:{seed + i}" for i in range(participants)]
+    who = [f"{population}:{seed + i}" for i in range(participants)]
+    participant(who[0])  # an unknown population fails here, naming the valid ones, not in a worker
     tasks = [(config, w, order_for(i, CONDITIONS), trials, seed + 17 * i) for i, w in enumerate(who)]
     start = time.perf_counter()
     rows: list[dict[str, Any]] = []
@@ -158,11 +167,12 @@ def write_report(results: dict[str, Any], out: Path) -> Path:
         )
     )
     n = len(results["participants"])
+    pop = str(results["participants"][0]).partition(":")[0]
     lines = [
         "# Simulated user study (paper IV-B)",
         "",
-        f"{n} simulated participants (unseen by the model: `random:<seed>` draws from the synthetic "
-        "population) "
+        f"{n} simulated participants (unseen by the model: `{pop}:<seed>` draws from "
+        f"{'the synthetic population' if pop == 'random' else 'the population or family ' + repr(pop)}) "
         f"x 4 interfaces x {results['trials']} objects into their slots on the study layout, conditions in a "
         f"balanced Latin-square order; {results['simulated_s'] / 60:.0f} min of simulated sessions in "
         f"{results['wall_s'] / 60:.1f} min of wall time "

@@ -25,7 +25,13 @@ def add_parsers(sub: Any) -> None:
     study.add_argument("--trials", type=int, default=6, help="objects per condition (the layout has 6)")
     study.add_argument("--jobs", type=int, default=2, help="participants simulated in parallel")
     study.add_argument(
-        "--seed", type=int, default=1000, help="participants are random:SEED, random:SEED+1..."
+        "--seed", type=int, default=1000, help="participants are POPULATION:SEED, POPULATION:SEED+1..."
+    )
+    study.add_argument(
+        "--population",
+        default="random",
+        help="who takes part: random (the synthetic population, default), broad, or a held-out family "
+        "(drop, controller, packing, mind, hesitant, gaze, realistic: people with real people's habits)",
     )
     study.add_argument("--out", type=Path, default=Path("bench/results/study"))
     study.set_defaults(func=_study)
@@ -141,6 +147,7 @@ def _study(args: argparse.Namespace) -> int:
         jobs=args.jobs,
         out=args.out,
         seed=args.seed,
+        population=args.population,
     )
     # The headline (reaction times) on the terminal; the rest stays in the report.
     report = (args.out / "report.md").read_text()

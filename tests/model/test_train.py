@@ -326,3 +326,30 @@ def test_cli_train_export_eval(tmp_path: Path, dataset: Path, capsys: pytest.Cap
     )
     text = service.read_text()
     assert "# keep me" in text and "thresholds:" in text and "source:" in text
+
+
+def test_near_windows_weigh_more_in_the_loss(windows: WindowSet) -> None:
+    from ahead.model.batches import Tensors, batch_loss, near_weights
+    from ahead.model.net import IntentNet
+
+    assert near_weights(windows, "object", 1.0, (0.1, 0.35)) is None  # the default: every window 1
+    w = near_weights(windows, "object", 3.0, (0.1, 0.35))
+    assert w is not None and w.shape == (len(windows),)
+    near = (windows.dist_object >= 0.1) & (windows.dist_object < 0.35)
+    assert near.any() and (~near).any()
+    assert np.all(w[near] == 3.0) and np.all(w[~near] == 1.0)
+    slot = near_weights(windows, "slot", 2.0, (0.0, 0.2))
+    assert slot is not None and np.array_equal(slot == 2.0, windows.dist_slot < 0.2)
+    torch.manual_seed(0)
+    net = IntentNet(ModelArgs(target="object", dim=16, heads=2, hidden=16)).eval()
+    idx = torch.from_numpy(np.flatnonzero(phase_rows(windows, "object"))[:40])
+    plain = batch_loss(net, Tensors(windows).batch(idx, None, None))[0]
+    weighted = batch_loss(net, Tensors(windows, w).batch(idx, None, None))[0]
+    b = Tensors(windows).batch(idx, None, None)
+    per = torch.nn.functional.cross_entropy(
+        net(b["hand"], b["head"], b["objects"], b["object_mask"]),
+        torch.from_numpy(windows.object_target)[idx],
+        reduction="none",
+    )
+    assert torch.allclose(plain, per.sum(), atol=1e-4)
+    assert torch.allclose(weighted, (per * torch.from_numpy(w)[idx]).sum(), atol=1e-4)

@@ -12,9 +12,11 @@ starts from it.
 
 from __future__ import annotations
 
+import contextlib
 import logging
 import multiprocessing
 import os
+from collections.abc import Iterator
 from concurrent.futures import Future, ProcessPoolExecutor
 from concurrent.futures.process import BrokenProcessPool
 from pathlib import Path
@@ -39,20 +41,61 @@ log = logging.getLogger("ahead.intent.adapt")
 MAX_PHASE_WINDOWS: Final = 4000  # a phase longer than this (minutes at 90 Hz) keeps its newest windows
 
 
+#: One worker thread for BLAS and OpenMP: a refit is tiny, and idle BLAS threads spinning on the
+#: service's two cores were what showed in the frame path's p99 (bench/pipeline.py, adapt section).
+_WORKER_ENV: Final = {v: "1" for v in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS")}
+
+
 def _worker_init() -> None:
     try:
-        os.nice(10)  # below the service: a refit waits for frames, never the reverse
+        os.nice(19)  # below the service: a refit waits for frames, never the reverse
     except OSError:  # not permitted here: the fit still runs, only at the same priority
         log.debug("could not lower the adapter worker's priority")
 
 
+# The worker's copy of the operator's log: the service sends each finished trial once (a few kB), never
+# the whole log (up to a megabyte to pickle on the event loop after every trial).
+_WORKER_LOG: dict[str, OperatorLog] = {}
+
+
 def refit(
-    phase: str, log_: OperatorLog, prior: FusionParams, config: AdaptConfig, path: Path | None
+    phase: str,
+    key: str,
+    full: OperatorLog | None,
+    trial: PhaseTrial | None,
+    prior: FusionParams,
+    config: AdaptConfig,
+    path: Path | None,
 ) -> Decision:
-    """The worker's job: the decision for ``phase`` over the operator's log; the log saved to ``path``."""
+    """The worker's job: take the operator's log (``full``, when the worker does not hold ``key``'s
+    yet) or add one finished ``trial`` to it, save it to ``path``, and decide ``phase``'s gate."""
+    if full is not None:
+        _WORKER_LOG.clear()
+        _WORKER_LOG[key] = full
+    log_ = _WORKER_LOG.get(key)
+    if log_ is None:
+        raise RuntimeError(f"the adapter worker holds no log for session {key}")
+    if trial is not None:
+        log_.add(phase, trial, config.max_trials)
     if path is not None:
         log_.save(path)
     return decide(log_.trials[phase], prior, config)
+
+
+@contextlib.contextmanager
+def _worker_environment(apply: bool) -> Iterator[None]:
+    """:data:`_WORKER_ENV` in ``os.environ`` meanwhile (a spawned process copies it when it starts)."""
+    saved = {k: os.environ.get(k) for k in _WORKER_ENV} if apply else {}
+    if apply:
+        os.environ.update(_WORKER_ENV)
+    try:
+        yield
+    finally:
+        for k, v in saved.items():
+            if v is None:
+                os.environ.pop(k, None)
+            else:
+                os.environ[k] = v
 
 
 class Adapter:
@@ -81,6 +124,7 @@ class Adapter:
         self._generation = 0  # a new operator makes pending fits of the previous one stale
         self._pending_gen: dict[str, int] = {}
         self._pool: ProcessPoolExecutor | None = None
+        self._worker_key: str | None = None  # whose log the worker holds
 
     # ------------------------------------------------------------------ per frame
 
@@ -153,8 +197,9 @@ class Adapter:
             self.config.windows_per_trial,
         )
         self.discard(phase)
-        self.log.add(phase.value, PhaseTrial(x.astype(np.float32), m, int(index)), self.config.max_trials)
-        self._submit(phase.value, save=True)
+        trial = PhaseTrial(x.astype(np.float32), m, int(index))
+        self.log.add(phase.value, trial, self.config.max_trials)  # the service's copy: for a new worker
+        self._submit(phase.value, save=True, trial=trial)
 
     def discard(self, phase: Phase | None = None) -> None:
         """Forget the windows gathered for ``phase`` (every phase by default): a new scene or session."""
@@ -181,17 +226,26 @@ class Adapter:
     def _path(self) -> Path | None:
         return self.directory / f"{self.operator}.npz" if self.operator else None
 
-    def _submit(self, phase: str, *, save: bool) -> None:
-        args = (phase, self.log, self.fusion.params(phase), self.config, self._path() if save else None)
+    def _submit(self, phase: str, *, save: bool, trial: PhaseTrial | None = None) -> None:
+        key = str(self._generation)
         for attempt in range(2):
+            fresh = self._pool is None
             if self._pool is None:
                 # spawn: a fresh interpreter, no copy of the service's sockets, threads or onnxruntime
                 self._pool = ProcessPoolExecutor(
                     max_workers=1, mp_context=multiprocessing.get_context("spawn"), initializer=_worker_init
                 )
+                self._worker_key = None
+            # The whole log only when the worker does not hold this operator's yet (a new session, a
+            # new worker); otherwise just the trial that finished.
+            # (A snapshot: the executor pickles it later, in its own thread, when more may have been added.)
+            full = self.log.snapshot() if self._worker_key != key else None
+            args = (phase, key, full, trial if full is None else None, self.fusion.params(phase), self.config)
             try:
-                self._pending[phase] = self._pool.submit(refit, *args)
+                with _worker_environment(fresh):  # the worker process starts inside this submit
+                    self._pending[phase] = self._pool.submit(refit, *args, self._path() if save else None)
                 self._pending_gen[phase] = self._generation
+                self._worker_key = key
                 return
             except BrokenProcessPool:  # the worker died (killed, out of memory): one fresh worker
                 self._pool = None
