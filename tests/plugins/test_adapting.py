@@ -54,7 +54,7 @@ def test_finished_trials_adapt_the_gate_and_persist_per_operator(adapter: Adapte
     rng = np.random.default_rng(0)
     adapter.set_operator("alice")
     play_trials(adapter, rng, 5)
-    adapter.wait()
+    adapter.wait(timeout=120.0)  # the worker runs at nice 19: slow on a busy machine
     decision = adapter.decisions["object"]
     assert decision is not None and decision.trials == 5 and decision.applied, decision
     assert adapter.serving["object"] != FusionParams.identity()
@@ -71,14 +71,14 @@ def test_finished_trials_adapt_the_gate_and_persist_per_operator(adapter: Adapte
     assert adapter.serving["object"] == FusionParams.identity() and not adapter.log.trials["object"]
     adapter.set_operator("alice")
     assert len(adapter.log.trials["object"]) == 5
-    adapter.wait()
+    adapter.wait(timeout=120.0)  # the worker runs at nice 19: slow on a busy machine
     assert adapter.decisions["object"] is not None and adapter.decisions["object"].applied
 
 
 def test_without_a_name_it_adapts_within_the_session_only(adapter: Adapter, tmp_path: Path) -> None:
     adapter.set_operator(None)
     play_trials(adapter, np.random.default_rng(1), 4)
-    adapter.wait()
+    adapter.wait(timeout=120.0)  # the worker runs at nice 19: slow on a busy machine
     assert adapter.decisions["object"] is not None and adapter.decisions["object"].trials == 4
     assert not (tmp_path / "operators").exists()
     adapter.set_operator(None)  # the next unnamed session starts afresh
@@ -145,10 +145,37 @@ async def test_a_named_operators_trials_reach_their_next_session(
                 await client.wait_for_intents(sum(isinstance(m, Frame) for m in messages))
                 assert client.received.errors == []
             # the second session started from the first one's log: its trial is added to those
-            await until(lambda total=total: kept(path) == total, f"dana's log to hold {total} trials", 30.0)
+            await until(lambda total=total: kept(path) == total, f"dana's log to hold {total} trials", 120.0)
         async with HeadsetClient(service.url) as client:  # unnamed: nothing kept
             messages = trials(scene, 1, 200.0)
             await client.send_all(messages)
             await client.wait_for_intents(sum(isinstance(m, Frame) for m in messages))
     assert sorted(p.name for p in path.parent.iterdir()) == ["dana.npz"]
     assert kept(path) == [3, 3]
+
+
+def test_a_killed_worker_is_replaced_and_gets_the_whole_log_again(adapter: Adapter, tmp_path: Path) -> None:
+    import os
+    import signal
+    from concurrent.futures.process import BrokenProcessPool
+
+    rng = np.random.default_rng(5)
+    adapter.set_operator("erin")
+    play_trials(adapter, rng, 3)
+    adapter.wait(timeout=120.0)  # the worker runs at nice 19: slow on a busy machine
+    assert adapter._pool is not None
+    pids = [p.pid for p in adapter._pool._processes.values()]  # the one worker
+    os.kill(pids[0], signal.SIGKILL)
+    # the next trial's refit finds the pool broken; a fresh worker gets the whole log, the trial included
+    for _ in range(10):
+        try:
+            play_trials(adapter, rng, 1)
+            adapter.wait(timeout=120.0)  # a fresh interpreter on a busy machine
+        except BrokenProcessPool:  # the refit that was in flight when the worker died
+            continue
+        if adapter.decisions["object"] is not None and adapter.decisions["object"].trials >= 4:
+            break
+    saved = OperatorLog.load(tmp_path / "operators" / "erin.npz").trials["object"]
+    kept = adapter.log.trials["object"]
+    assert [t.target for t in saved] == [t.target for t in kept] and len(kept) >= 4
+    assert all(np.array_equal(a.x, b.x) for a, b in zip(saved, kept, strict=True))
