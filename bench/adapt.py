@@ -93,7 +93,7 @@ def main() -> int:
     if missing:
         raise SystemExit(f"no dataset at {', '.join(missing)}: run `make data/test/heldout/dataset.json`")
     obj, slot = (Path(p) for p in args.learned.split(","))
-    probs_fn = learned_predictor({"object": obj, "slot": slot}, 0.0)
+    probs_fn = learned_predictor({"object": obj, "slot": slot})
     gate = FusionModel.load(args.fusion)
     config = AdaptConfig()
     start = time.perf_counter()

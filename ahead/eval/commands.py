@@ -229,6 +229,7 @@ def _methods(
     """The predictors to score, name -> :data:`~ahead.eval.heldout.Predictor`: Nearest, the goal
     baseline (with ``goal``'s parameters), then each learned ``NAME=OBJECT.pt,SLOT.pt`` of ``learned``
     (``flag`` names the option in errors). The one place methods are built: a new kind goes here."""
+    from ahead.eval.fusefit import fused_predictor, memoized, smoothed
     from ahead.eval.heldout import goal_predictor, learned_predictor, nearest_predictor
 
     methods: dict[str, Predictor] = {"nearest": nearest_predictor}
@@ -239,23 +240,17 @@ def _methods(
     raw: dict[tuple[Path, Path], Predictor] = {}  # one forward pass per model pair, however many users
 
     def model_probs(files: list[Path]) -> Predictor:
-        from ahead.eval.fusefit import memoized
-
         key = (files[0], files[1])
         if key not in raw:
-            raw[key] = memoized(learned_predictor({"object": files[0], "slot": files[1]}, 0.0))
+            raw[key] = memoized(learned_predictor({"object": files[0], "slot": files[1]}))
         return raw[key]
 
     for item in learned:
         name, files = _checkpoints(item, flag)
         if name in methods:
             raise ConfigError(f"{flag} {item!r}: the name {name!r} is taken")
-        from ahead.eval.fusefit import smoothed
-
         methods[name] = smoothed(model_probs(files), smooth_s)
     for item in fused or []:
-        from ahead.eval.fusefit import fused_predictor
-
         name, files = _checkpoints(item, "--fused", 3)
         if name in methods:
             raise ConfigError(f"--fused {item!r}: the name {name!r} is taken")
@@ -357,7 +352,7 @@ def _fusion_fit(args: argparse.Namespace) -> int:
         raise ConfigError(f"--goal {args.goal}: no such file (fit one with `ahead goal fit`)")
     parts = [_windows(d, True) for d in args.dataset]
     windows = parts[0] if len(parts) == 1 else WindowSet.concat(parts)
-    probs = learned_predictor({"object": files[0], "slot": files[1]}, 0.0)
+    probs = learned_predictor({"object": files[0], "slot": files[1]})
     model = fit_fusion_model(
         windows,
         probs,

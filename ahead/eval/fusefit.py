@@ -16,6 +16,7 @@ import numpy as np
 import numpy.typing as npt
 
 from ahead.core.fusion import (
+    ENDPOINT_FEATURES,
     FEATURES,
     FusionModel,
     FusionParams,
@@ -40,19 +41,12 @@ def window_inputs(
     """Fusion inputs (R, N, F) and the candidate mask (R, N) of the ``rows`` windows, from the
     learned model's probabilities over them (R, N)."""
     idx = np.flatnonzero(rows)
-    _, mask, _ = windows.candidates(target)
+    entities, mask, _ = windows.candidates(target)
     logp = np.log(np.maximum(np.asarray(model_probs, dtype=np.float64), 1e-12))
-    entities, _, _ = windows.candidates(target)
-    endpoint = (
-        np.concatenate(
-            [
-                endpoint_features(windows.hand[i], entities[i, :, :3])
-                for i in np.array_split(idx, max(1, len(idx) // 20000))
-            ]
-        )
-        if len(idx)
-        else np.zeros((0, entities.shape[1], 4))
-    )
+    endpoint = np.empty((len(idx), entities.shape[1], len(ENDPOINT_FEATURES)))
+    for s in range(0, len(idx), 20000):  # bounded memory on large sets, as goalfit._features
+        i = idx[s : s + 20000]
+        endpoint[s : s + len(i)] = endpoint_features(windows.hand[i], entities[i, :, :3])
     x = fusion_inputs(logp, _features(windows, target, idx), endpoint)
     m = mask[idx]
     x[~m] = 0.0  # padding: zeros, so no NaN or inf reaches a product with a zero weight

@@ -88,25 +88,16 @@ class BinRow:
         }
 
 
-def learned_predictor(checkpoints: Mapping[str, Path], smooth_s: float = 0.0) -> Predictor:
-    """Torch checkpoints per target (``{"object": a.pt, "slot": b.pt}``) as a predictor, with the
-    serving plugin's average of log-probabilities over frames (``intent.smooth_s``) when > 0."""
-    from ahead.eval.goalfit import filtered
+def learned_predictor(checkpoints: Mapping[str, Path]) -> Predictor:
+    """Torch checkpoints per target (``{"object": a.pt, "slot": b.pt}``) as a predictor of their raw
+    probabilities (``ahead.eval.fusefit.smoothed`` adds the plugin's ``intent.smooth_s`` average)."""
     from ahead.model.checkpoint import load_checkpoint
     from ahead.model.inference import predict
 
     nets = {t: load_checkpoint(Path(p))[0] for t, p in checkpoints.items()}
 
     def run(windows: WindowSet, target: str, rows: npt.NDArray[np.bool_]) -> npt.NDArray[np.float32]:
-        probs = predict(nets[target], windows, target, rows, batch=500)  # type: ignore[arg-type]
-        if smooth_s <= 0:
-            return probs
-        idx = np.flatnonzero(rows)
-        _, mask, _ = windows.candidates(target)
-        logp = np.log(np.maximum(probs, 1e-12)).astype(np.float64)
-        return filtered(logp, mask[idx], windows.episode[idx], windows.t_end[idx], smooth_s).astype(
-            np.float32
-        )
+        return predict(nets[target], windows, target, rows, batch=500)  # type: ignore[arg-type]
 
     return run
 
