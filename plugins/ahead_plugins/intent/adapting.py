@@ -117,9 +117,8 @@ class Adapter:
         self.log = OperatorLog()
         self.serving: dict[str, FusionParams] = {p.value: fusion.params(p.value) for p in Phase}
         self.decisions: dict[str, Decision | None] = {p.value: None for p in Phase}
-        self._buffers: dict[str, tuple[list[npt.NDArray[np.float32]], list[npt.NDArray[np.bool_]]]] = {
-            p.value: ([], []) for p in Phase
-        }
+        # the fusion inputs of the phase in progress, one (N, F) array per frame (every candidate valid)
+        self._buffers: dict[str, list[npt.NDArray[np.float32]]] = {p.value: [] for p in Phase}
         self._pending: dict[str, Future[Decision]] = {}
         self._generation = 0  # a new operator makes pending fits of the previous one stale
         self._pending_gen: dict[str, int] = {}
@@ -142,11 +141,10 @@ class Adapter:
         logp = np.log(np.maximum(probs, 1e-12))
         x = fusion_inputs(logp, goal_features(hand, head, centres), endpoint_features(hand, centres))
         if self.adapt:
-            xs, ms = self._buffers[phase.value]
+            xs = self._buffers[phase.value]
             if len(xs) >= MAX_PHASE_WINDOWS:
-                del xs[0], ms[0]
+                del xs[0]
             xs.append(x.astype(np.float32))
-            ms.append(np.ones(len(probs), dtype=np.bool_))
         z: npt.NDArray[np.float64] = fused_logits(x, gate_distance(x), self.serving[phase.value])
         return z
 
@@ -183,7 +181,7 @@ class Adapter:
 
     def outcome(self, phase: Phase, index: int | None, n_candidates: int) -> None:
         """The ``phase`` just ended with candidate ``index`` as its target (None: unknown, dropped)."""
-        xs, ms = self._buffers[phase.value]
+        xs = self._buffers[phase.value]
         if not self.adapt or index is None or not xs:
             self.discard(phase)
             return
@@ -193,7 +191,7 @@ class Adapter:
             return
         x, m = thin(
             np.stack([xs[i] for i in keep]).astype(np.float64),
-            np.stack([ms[i] for i in keep]),
+            np.ones((len(keep), n_candidates), dtype=np.bool_),
             self.config.windows_per_trial,
         )
         self.discard(phase)
@@ -204,9 +202,7 @@ class Adapter:
     def discard(self, phase: Phase | None = None) -> None:
         """Forget the windows gathered for ``phase`` (every phase by default): a new scene or session."""
         for p in [phase] if phase is not None else list(Phase):
-            xs, ms = self._buffers[p.value]
-            xs.clear()
-            ms.clear()
+            self._buffers[p.value].clear()
 
     def wait(self, timeout: float = 30.0) -> None:
         """Block until every pending refit is in (tests and offline runs; never the service)."""
