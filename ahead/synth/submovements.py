@@ -259,11 +259,7 @@ def _redirected_transport(
 ) -> tuple[list[Move], float, int]:
     """A carry that first heads for ``detour`` and is redirected to ``goal`` mid-flight (double step)."""
     delta = detour - start
-    dist = float(np.linalg.norm(delta))
-    mt = movement_time(p, rng, dist, 2 * radius, TRANSPORT_A_S, TRANSPORT_B_S, p.transport_speed)
-    warp = warp_for_peak(float(np.clip(p.peak_velocity_time + rng.normal(0, 0.04), 0.34, 0.55)))
-    path_bow = bow(rng, delta, p.transport_curvature * lognormal(rng, 0.5) * dist, 0.0)
-    height = p.lift_m * rng.uniform(0.6, 1.4) if lift else 0.0
+    _, mt, warp, path_bow, height = _transport_profile(p, rng, delta, radius, lift)
     t_switch = t_lift + mt * rng.uniform(0.3, 0.7)
     mt2 = movement_time(
         p,
@@ -341,6 +337,19 @@ def homing(
     return moves, max(mv.t1 for mv in moves)
 
 
+def _transport_profile(
+    p: Participant, rng: np.random.Generator, delta: FloatArray, radius: float, lift: bool
+) -> tuple[float, float, float, FloatArray, float]:
+    """One carry's (distance, movement time, velocity-peak warp, path bow in any direction, lift
+    height) over ``delta``; the draws in a fixed order (the synthetic people stay reproducible)."""
+    dist = float(np.linalg.norm(delta))
+    mt = movement_time(p, rng, dist, 2 * radius, TRANSPORT_A_S, TRANSPORT_B_S, p.transport_speed)
+    warp = warp_for_peak(float(np.clip(p.peak_velocity_time + rng.normal(0, 0.04), 0.34, 0.55)))
+    path_bow = bow(rng, delta, p.transport_curvature * lognormal(rng, 0.5) * dist, 0.0)
+    height = p.lift_m * rng.uniform(0.6, 1.4) if lift else 0.0
+    return dist, mt, warp, path_bow, height
+
+
 def _transport_moves(
     p: Participant,
     rng: np.random.Generator,
@@ -351,11 +360,7 @@ def _transport_moves(
     lift: bool,
 ) -> tuple[list[Move], float, int]:
     delta = goal - start
-    dist = float(np.linalg.norm(delta))
-    mt = movement_time(p, rng, dist, 2 * radius, TRANSPORT_A_S, TRANSPORT_B_S, p.transport_speed)
-    warp = warp_for_peak(float(np.clip(p.peak_velocity_time + rng.normal(0, 0.04), 0.34, 0.55)))
-    path_bow = bow(rng, delta, p.transport_curvature * lognormal(rng, 0.5) * dist, 0.0)  # any direction
-    height = p.lift_m * rng.uniform(0.6, 1.4) if lift else 0.0
+    dist, mt, warp, path_bow, height = _transport_profile(p, rng, delta, radius, lift)
     if rng.random() < p.overshoot_rate:
         # Overshoot the slot, then come back (more common in the less constrained transport).
         miss = unit(delta) * rng.uniform(0.03, 0.09) + bow(rng, delta, abs(rng.normal(0, 0.02)), 0.0)
