@@ -181,6 +181,12 @@ def main() -> int:
     ap.add_argument("--rate", type=float, help=argparse.SUPPRESS)
     ap.add_argument("--operator", help=argparse.SUPPRESS)
     ap.add_argument("--adapt-seconds", type=float, default=30.0, help="streaming time per adapt on/off run")
+    ap.add_argument(
+        "--adapt-reps",
+        type=int,
+        default=4,
+        help="on/off alternations (p99 of one 30 s run varies by ~20 %% between identical runs here)",
+    )
     args = ap.parse_args()
     if args.client:
         asyncio.run(client_main(args.client, args.rate, args.seconds, bool(args.operator), args.operator))
@@ -199,9 +205,9 @@ def main() -> int:
             rows.append(row)
         # Issue 22: the per-operator adapter must not slow the frame path. The learned model with its
         # fusion gate at 90 Hz, trials with their grasps and releases under an operator name (a refit
-        # in the worker after every trial), adaptation on vs off, alternated twice in this run.
+        # in the worker after every trial), adaptation on vs off, alternated --adapt-reps times.
         adapt: dict[str, list[dict[str, Any]]] = {"on": [], "off": []}
-        for rep in range(2):
+        for rep in range(args.adapt_reps):
             for mode in ("on", "off"):
                 ops = Path(tmp) / f"operators-{rep}-{mode}"
                 overrides = {"intent.adapt": mode == "on", "intent.adapt_dir": str(ops)}
@@ -227,7 +233,12 @@ def main() -> int:
         "seconds_per_rate": args.seconds,
         "baseline_direct_compute_back_to_back": {"p50_us": round(hot_p50, 1), "p99_us": round(hot_p99, 1)},
         "rates": rows,
-        "adapt": {"runs": adapt, "summary": adapt_summary, "seconds_per_run": args.adapt_seconds},
+        "adapt": {
+            "runs": adapt,
+            "summary": adapt_summary,
+            "seconds_per_run": args.adapt_seconds,
+            "alternations": args.adapt_reps,
+        },
         "target": {"p99_us_below": 1000, "frames_without_intent_at_120hz": 0},
         "meets_target": all(r["p99_us"] < 1000 for r in rows) and rows[-1]["frames_without_intent"] == 0,
         "date": time.strftime("%Y-%m-%d %H:%M:%S"),
@@ -249,9 +260,10 @@ def main() -> int:
     )
     a = adapt_summary
     print(
-        f"adaptation on vs off at 90 Hz (mean of 2 runs each): p50 {a['on']['p50_us']:.0f} vs "
-        f"{a['off']['p50_us']:.0f} us ({a['p50_on_vs_off']:.3f}x), p99 {a['on']['p99_us']:.0f} vs "
-        f"{a['off']['p99_us']:.0f} us ({a['p99_on_vs_off']:.3f}x); within 5 %: {a['within_5_percent']}"
+        f"adaptation on vs off at 90 Hz (mean of {args.adapt_reps} runs each): "
+        f"p50 {a['on']['p50_us']:.0f} vs {a['off']['p50_us']:.0f} us ({a['p50_on_vs_off']:.3f}x), "
+        f"p99 {a['on']['p99_us']:.0f} vs {a['off']['p99_us']:.0f} us ({a['p99_on_vs_off']:.3f}x); "
+        f"within 5 %: {a['within_5_percent']}"
     )
     write_result(args.out, result)
     return 0
