@@ -69,6 +69,10 @@ class CartesianTrajectory:
         self._inp.synchronization = Synchronization.Phase
         self._set_velocity(None)
         self._active = False  # a target (or a stop) is being tracked
+        # A target given during a brake, applied when the brake ends: re-planning mid-brake hands Ruckig
+        # a state far beyond the move's limits (-6 m/s^2 against 1.5), and the jerk-limited way out of it
+        # ran 1.3 m the wrong way at 1.5 m/s (a hold from a tracking dropout, then the hover resumed).
+        self._after_stop: tuple[FloatArray, float | None] | None = None
         self.reset(np.zeros(4))
 
     def _set_velocity(self, linear: float | None) -> None:
@@ -105,15 +109,20 @@ class CartesianTrajectory:
         self._inp.control_interface = ControlInterface.Position
         self._otg.reset()
         self._active = False
+        self._after_stop = None
 
     def set_target(self, pose4: npt.ArrayLike, max_velocity: float | None = None) -> None:
         """Head for ``pose4`` (to arrive at rest), re-planning from the current motion.
 
         ``max_velocity`` lowers the linear velocity limit for this motion (a slow descent). The yaw is
-        replaced by its equivalent modulo pi nearest the current yaw.
+        replaced by its equivalent modulo pi nearest the current yaw. During a brake the target waits
+        until the brake has ended (tens of milliseconds) and starts from rest there.
         """
         pose = _pose4(pose4)
         pose[3] = nearest_yaw(float(pose[3]), float(self._inp.current_position[3]))
+        if self.braking:
+            self._after_stop = (pose, max_velocity)
+            return
         self._set_velocity(max_velocity)
         self._inp.control_interface = ControlInterface.Position
         self._inp.target_position = pose.tolist()
@@ -127,6 +136,7 @@ class CartesianTrajectory:
         Ruckig's velocity interface brings the velocity to zero without the overshoot-and-return that a
         position target at the current point would need. The move's limits return with the next target.
         """
+        self._after_stop = None
         if not self._active and not np.any(self.velocity):
             return
         self._set_stop_limits()
@@ -146,6 +156,10 @@ class CartesianTrajectory:
             self._out.pass_to_input(self._inp)
             if result == Result.Finished:
                 self._finish()
+                if self._after_stop is not None:
+                    pose, speed = self._after_stop
+                    self._after_stop = None
+                    self.set_target(pose, speed)
         return self.position
 
     def _finish(self) -> None:
@@ -163,6 +177,9 @@ class CartesianTrajectory:
 
     @property
     def target(self) -> FloatArray:
+        """Where the set-point is heading (a target waiting for a brake to end included)."""
+        if self._after_stop is not None:
+            return self._after_stop[0].copy()
         out: FloatArray = np.array(self._inp.target_position, dtype=np.float64)
         return out
 

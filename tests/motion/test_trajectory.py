@@ -149,3 +149,49 @@ def test_yaw_target_is_taken_modulo_a_half_turn() -> None:
 def test_limits_must_be_positive() -> None:
     with pytest.raises(ValueError, match="jerk"):
         CartesianLimits(jerk=0.0)
+
+
+def test_a_target_during_a_brake_waits_for_rest_and_never_runs_away() -> None:
+    """A hold brakes at the stop limits; a hover that resumes mid-brake (a tracking dropout of a few
+    frames) used to be planned from -6 m/s^2 under the move's 1.5 m/s^2: the set-point then ran
+    1.3 m away from the target at three times the speed limit before it turned back."""
+    rng = np.random.default_rng(11)
+    for trial in range(40):
+        traj = CartesianTrajectory(DT, LIMITS)
+        start, goal = random_pose(rng), random_pose(rng)
+        traj.reset(start)
+        traj.set_target(goal)
+        check = Checker(traj)
+        for _ in range(int(rng.integers(5, 60))):
+            check.step()
+        traj.stop()
+        for _ in range(int(rng.integers(1, 4))):  # the resume comes while the brake is under way
+            check.step()
+        braking_from = traj.position[:3].copy()
+        target = random_pose(rng) if trial % 2 else goal  # the same hover again, or another
+        traj.set_target(target)
+        np.testing.assert_allclose(traj.target[:3], target[:3])
+        assert not traj.at_target
+        d0 = float(np.linalg.norm(target[:3] - braking_from))
+        while not traj.at_target:
+            check.step()
+            # never farther from the target than the brake's own few centimetres
+            assert float(np.linalg.norm(target[:3] - traj.position[:3])) <= d0 + 0.05
+        np.testing.assert_allclose(traj.position[:3], target[:3], atol=1e-9)
+
+
+def test_a_stop_cancels_a_target_waiting_for_the_brake() -> None:
+    traj = CartesianTrajectory(DT, LIMITS)
+    traj.reset([0.3, -0.4, 0.2, 0.0])
+    traj.set_target([0.9, 0.4, 0.5, 1.0])
+    for _ in range(60):
+        traj.step()
+    traj.stop()
+    traj.step()
+    traj.set_target([0.3, -0.4, 0.2, 0.0])
+    traj.stop()
+    while not traj.at_target:
+        traj.step()
+    for _ in range(10):  # at rest where the brake ended: the cancelled target never starts
+        held = traj.position
+        np.testing.assert_array_equal(traj.step(), held)
