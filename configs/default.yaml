@@ -25,6 +25,8 @@ controller:              # the preview/commit policy (III-D); distances come fro
   switch_s: 0.1          # ...and replaced only after a challenger stays above it this long
   r_nbr: 0.3             # preview neighbourhood: Top-3 nearest within this radius, metres
   commit_p: 0.95         # ours: a commit also needs the latched target this probable now (docs/controller.md)
+  commit_speed: 0.1      # ours: ...and the palm slower than this, m/s (a change of mind redirects a fast hand)
+  speed_window_s: 0.1    # the palm's speed is its displacement over this long, seconds
   hold_after_s: 0.1      # no frame from the headset this long (frozen or dead): the arm holds until frames return
 recording:
   enabled: true

@@ -21,6 +21,7 @@ Only transitions come out, each with its reason; a transition the table below do
 from __future__ import annotations
 
 import math
+from collections import deque
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from enum import StrEnum
@@ -95,6 +96,15 @@ class PolicyConfig(BaseModel):
         description="a commit (or a switch) also needs the latched hypothesis at or above this probability "
         "in the frame itself (a latch outlives its evidence); none: the paper's rule",
     )
+    commit_speed: float | None = Field(
+        default=None,
+        gt=0,
+        description="a commit (or a switch) also needs the palm slower than this, m/s, over the last "
+        "`speed_window_s` (a change of mind redirects a fast hand); none: no speed gate",
+    )
+    speed_window_s: float = Field(
+        default=0.1, gt=0, description="the palm's speed is its displacement over this long, seconds"
+    )
     hold_after_s: float = Field(
         default=0.1,
         gt=0,
@@ -159,6 +169,7 @@ class PhasePolicy:
     def __post_init__(self) -> None:
         self.latch = Latch(self.config.latch, self.config.switch_s)
         self._away_since: float | None = None
+        self._trail: deque[tuple[float, FloatArray]] = deque()  # (t, palm) over speed_window_s
         self._xyz = {i: (float(c[0]), float(c[1]), float(c[2])) for i, c in self.centroids.items()}
         ids = list(self.centroids)
         pts = np.array([self.centroids[i] for i in ids]).reshape(-1, 3)
@@ -199,12 +210,16 @@ class PhasePolicy:
         self, t: float, ids: Sequence[str], probs: Sequence[float], palm: FloatArray
     ) -> Decision | None:
         latched = self.latch.update(t, ids, probs)
+        speed = self._speed(t, palm)
         hyp = latched if latched is not None else ids[max(range(len(ids)), key=probs.__getitem__)]
         d1, d3 = self.d_top1, self.d_top3
-        supported = latched is not None and (
-            self.config.commit_p is None
-            or (latched in ids and probs[ids.index(latched)] >= self.config.commit_p)
+        cfg = self.config
+        # the commit gates: the latch probable in this frame (commit_p) and the hand slowing (commit_speed)
+        probable = latched is not None and (
+            cfg.commit_p is None or (latched in ids and probs[ids.index(latched)] >= cfg.commit_p)
         )
+        slow = cfg.commit_speed is None or (speed is not None and speed <= cfg.commit_speed)
+        supported = probable and slow
         if self.state is State.COMMIT:
             assert self.target_id is not None
             if supported and latched != self.target_id and d1 is not None:
@@ -245,6 +260,20 @@ class PhasePolicy:
             limit = f"{d3:.3f}" if d3 is not None else "none"
             return self._go(t, State.IDLE, None, f"palm {d:.3f} m from top-1 {hyp}, beyond d_top3 {limit} m")
         return None
+
+    def _speed(self, t: float, palm: FloatArray) -> float | None:
+        """The palm's mean speed over the last ``speed_window_s`` (None until that much is seen):
+        a displacement over 0.1 s, not a frame difference, so millimetres of tracking jitter at 90 Hz
+        stay centimetres per second."""
+        trail = self._trail
+        trail.append((t, np.asarray(palm, dtype=np.float64)))
+        window = self.config.speed_window_s
+        while len(trail) > 2 and t - trail[1][0] >= window - 1e-9:
+            trail.popleft()
+        t0, p0 = trail[0]
+        if t - t0 < window - 1e-9:
+            return None
+        return float(np.linalg.norm(trail[-1][1] - p0)) / (t - t0)
 
     def _distance(self, palm: FloatArray, id: str) -> float:
         c = self.centroids[id]

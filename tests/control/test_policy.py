@@ -165,3 +165,40 @@ def test_commit_p_keeps_a_stale_latch_from_committing() -> None:
     assert d is None or d.state is not State.COMMIT  # the gate waits
     d = gate.step(0.2, IDS, probs(b=0.97), palm_at("b", 0.05))
     assert d is not None and d.state is State.COMMIT and d.target_id == "b"  # real evidence commits
+
+
+def test_commit_speed_waits_for_a_hand_that_slows_down() -> None:
+    """A change of mind redirects a hand in full flight: with ``commit_speed`` a commit waits until
+    the palm slows, while the preview (the robot's first motion) is left alone."""
+    gate = PhasePolicy(CENTROIDS, 0.08, 0.25, Steering.GATED, PolicyConfig(commit_speed=0.2))
+    sure = probs(b=0.97)
+    t, decisions = 0.0, []
+    # 0.5 m/s straight down onto b, 90 Hz: within d_top1 from 0.08 m on, still fast
+    for k in range(90):
+        t = k / 90
+        d = gate.step(t, IDS, sure, palm_at("b", max(0.3 - 0.5 * t, 0.04)))
+        decisions.append(d)
+        if d is not None:
+            assert d.state is not State.COMMIT or 0.3 - 0.5 * t <= 0.04, "committed in full flight"
+    assert gate.state is State.COMMIT and gate.target_id == "b"  # the stopped palm commits
+    commit = next(d for d in decisions if d is not None and d.state is State.COMMIT)
+    # within d_top1 (0.08 m) from 0.44 s on, but at 0.5 m/s until it stopped at 0.52 s
+    assert commit.t > (0.3 - 0.04) / 0.5
+    assert any(d is not None and d.state is State.PREVIEW for d in decisions)  # the preview came first
+
+
+def test_commit_speed_is_a_displacement_not_a_frame_difference() -> None:
+    """Millimetres of tracking jitter at 90 Hz are 0.2-0.4 m/s frame to frame; over 0.1 s they are
+    a few cm/s, so a still, jittering palm commits."""
+    rng = np.random.default_rng(0)
+    gate = PhasePolicy(CENTROIDS, 0.08, 0.25, Steering.GATED, PolicyConfig(commit_speed=0.1))
+    for k in range(30):
+        palm = palm_at("b", 0.05) + rng.normal(0.0, 0.002, 3)
+        gate.step(k / 90, IDS, probs(b=0.97), palm)
+    assert gate.state is State.COMMIT
+
+
+def test_commit_speed_none_is_the_rule_without_it() -> None:
+    p = gated()
+    d = p.step(0.0, IDS, probs(b=0.97), palm_at("b", 0.05))
+    assert d is not None and d.state is State.COMMIT  # no speed needed, no history needed
