@@ -4,7 +4,7 @@ VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 
-.PHONY: demo test test-all lint docs bench soak weights fusion heldout eval study web clean
+.PHONY: demo test test-all lint docs bench soak weights fusion heldout eval study study-families web clean
 
 $(STAMP): pyproject.toml
 	@test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
@@ -122,6 +122,14 @@ eval: $(STAMP) $(DATA)/dataset.json
 # The simulated user study (IV-B): 15 participants x 4 interfaces, report in bench/results/study.
 study: $(STAMP)
 	$(BIN)/ahead study --participants 15 --trials 6 --jobs 2 --out bench/results/study
+
+# The same study with people of each held-out family (wrong commits per family, issue 22): ~50 min.
+FAMILIES := drop controller packing mind hesitant gaze realistic
+study-families: $(STAMP)
+	for f in $(FAMILIES); do \
+		$(BIN)/ahead study --population $$f --participants 6 --trials 6 --jobs 2 \
+			--out bench/results/study-families/$$f || exit 1; \
+	done
 
 # The browser client (web/, three.js): bundle it into the package (ahead/web/dist, committed, so users need
 # no Node) and run its unit tests. Needs Node 20 and npm.

@@ -108,6 +108,12 @@ def summarise(results: dict[str, Any]) -> dict[str, Any]:
         commits = [(t["object_id"], x) for t in trials for x in t["commits_obj"]]
         commits += [(t["slot_id"], x) for t in trials for x in t["commits_slot"]]
         wrong = sum(1 for want, got in commits if got != want)
+        # issue 22's measure: trials in which the robot committed to a wrong object or slot at least once
+        wrong_trials = sum(
+            any(x != t["object_id"] for x in t["commits_obj"])
+            or any(x != t["slot_id"] for x in t["commits_slot"])
+            for t in trials
+        )
         missing = {k: sum(t[k] is None for t in trials) for k in ("react_obj", "react_slot")}
         for r in mine:
             if r["completion_s"] is not None:
@@ -118,6 +124,8 @@ def summarise(results: dict[str, Any]) -> dict[str, Any]:
             "commits": len(commits),
             "wrong_commits": wrong,
             "wrong_commit_rate": wrong / len(commits) if commits else 0.0,
+            "wrong_commit_trials": wrong_trials,
+            "wrong_commit_trial_rate": wrong_trials / max(1, len(trials)),
             "never_reacted": missing,
             **{
                 k: dict(zip(("mean", "sd"), describe(v[:, CONDITIONS.index(c)]), strict=True))
@@ -166,6 +174,14 @@ def write_report(results: dict[str, Any], out: Path) -> Path:
             f"{100 * ahead['wrong_commit_rate']:.1f}%",
         )
     )
+    checks.append(
+        (
+            "AHEAD trials with a wrong-target commit at most 2%",
+            ahead["wrong_commit_trial_rate"] <= 0.02,
+            f"{100 * ahead['wrong_commit_trial_rate']:.1f}% "
+            f"({ahead['wrong_commit_trials']} of {ahead['trials']})",
+        )
+    )
     n = len(results["participants"])
     pop = str(results["participants"][0]).partition(":")[0]
     lines = [
@@ -212,6 +228,14 @@ def write_report(results: dict[str, Any], out: Path) -> Path:
         + " |",
         "| wrong-commit rate | "
         + " | ".join(f"{100 * s['conditions'][c]['wrong_commit_rate']:.1f}%" for c in CONDITIONS)
+        + " |",
+        "| trials with a wrong commit | "
+        + " | ".join(
+            "{:.1f}% ({})".format(
+                100 * s["conditions"][c]["wrong_commit_trial_rate"], s["conditions"][c]["wrong_commit_trials"]
+            )
+            for c in CONDITIONS
+        )
         + " |",
         "| completion [s] | "
         + " | ".join("{:.1f}±{:.1f}".format(*describe(s["completion"][:, j])) for j in range(len(CONDITIONS)))

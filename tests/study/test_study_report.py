@@ -83,3 +83,32 @@ def test_box_plots_writes_png(tmp_path: Path) -> None:
     assert data[:8] == b"\x89PNG\r\n\x1a\n" and len(data) > 5000
     with pytest.raises(ValueError, match="paper means"):
         box_plots(_measures(), CONDITIONS, tmp_path / "bad.png", paper={"React_obj [s]": [1.0, 2.0]})
+
+
+def test_wrong_commits_are_counted_per_commit_and_per_trial() -> None:
+    """Issue 22 counts trials with at least one wrong commit; the paper's table counts commits."""
+    from ahead.study.command import summarise
+    from ahead.study.run import CONDITIONS as KEYS
+
+    def trial(co: list[str], cs: list[str]) -> dict[str, object]:
+        return {
+            "object_id": "o1",
+            "slot_id": "s1",
+            "commits_obj": co,
+            "commits_slot": cs,
+            "react_obj": 0.3,
+            "react_slot": 0.4,
+            "success": True,
+        }
+
+    ahead = [trial(["o2", "o1"], ["s2", "s3", "s1"]), trial(["o1"], ["s1"]), trial([], [])]
+    other = [trial(["o1"], ["s1"])]
+    rows = [
+        {"participant": who, "condition": c, "completion_s": 10.0, "trials": ahead if c == "ahead" else other}
+        for who in ("p1", "p2")
+        for c in KEYS
+    ]
+    s = summarise({"participants": ["p1", "p2"], "conditions": rows})["conditions"]["ahead"]
+    assert (s["commits"], s["wrong_commits"]) == (14, 6)  # two participants of 7 commits, 3 wrong
+    assert (s["trials"], s["wrong_commit_trials"]) == (6, 2)
+    assert s["wrong_commit_trial_rate"] == pytest.approx(2 / 6)
