@@ -290,8 +290,10 @@ minor versions only add optional fields, and the server's `welcome.protocol` tel
 
 `frame.joints` holds the 26 OpenXR (`XR_EXT_hand_tracking`) joints of the right hand, in this order
 (Meta's `XRHand_*` / `OVRSkeleton` use the same). WebXR's 25 joints are this order without the palm:
-WebXR index i is OpenXR index i+1, and the palm can be sent as the midpoint of the wrist and the middle
-proximal joint. The intent model uses the 21 joints without metacarpals (third column), with the graph
+WebXR index i is OpenXR index i+1, and the palm is sent by its OpenXR definition, the centre of the
+middle finger's metacarpal: the midpoint of WebXR's `middle-finger-metacarpal` and
+`middle-finger-phalanx-proximal` joints (the models were trained on that palm; the wrist-knuckle
+midpoint is 1-2 cm off, toward the wrist). The intent model uses the 21 joints without metacarpals (third column), with the graph
 edges (model indices) {edges}. A left-handed operator sends its left hand with `hello.handedness = "left"`;
 the server mirrors it into the right-hand convention.
 

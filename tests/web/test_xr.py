@@ -3,7 +3,7 @@ chromium: the page places the table from a pinch, then a scripted hand reaches f
 it, carries it into slot_3 (losing tracking on the way) and lets go.
 
 Checked on the service's side, from its recording: every frame the page sent is valid, its palm is the
-injected hand's (the wrist and middle proximal that WebXR reported, put through the table placement and
+injected hand's (the centre of the middle metacarpal that WebXR reported, put through the table placement and
 the WebXR -> Unity mirror here, in Python, independently of the page), and grasp, slot_entry and
 release came with the scene's ids; on the page's side, the intents it received are shown.
 """
@@ -191,14 +191,14 @@ async def test_the_xr_mode_streams_the_hand_and_the_interaction(
         ("slot_entry", "slot_3"),
         ("release", "red_box"),
     ]
-    # palms: the page's raw WebXR wrist and middle proximal, converted here
+    # palms: the page's raw WebXR middle metacarpal and proximal (OpenXR's palm), converted here
     by_t = {f.t: f for f in frames}
     checked = 0
     for r in page_state["recent"]:
         f = by_t.get(r["t"])
-        if f is None or r["wrist"] is None or r["proximal"] is None or not f.tracked:
+        if f is None or r["metacarpal"] is None or r["proximal"] is None or not f.tracked:
             continue
-        palm = _unity_of(placement, (np.array(r["wrist"]) + np.array(r["proximal"])) / 2)
+        palm = _unity_of(placement, (np.array(r["metacarpal"]) + np.array(r["proximal"])) / 2)
         assert np.allclose(f.joints[0], palm, atol=1e-6), (f.t, f.joints[0], palm)
         checked += 1
     assert checked > 20, checked

@@ -1,5 +1,6 @@
 """The browser client's WebXR -> protocol frame (web/src/xrframe.js) is a valid frame to the server,
-and its palm is the injected hand's, through the service's own decoding (run with Node)."""
+and its palm is the injected hand's, through the service's own decoding (run with Node); the palm it
+sends is the palm of the hand the models were trained on (OpenXR's: the middle metacarpal's centre)."""
 
 from __future__ import annotations
 
@@ -14,6 +15,7 @@ import pytest
 from ahead.protocol.codec import decode
 from ahead.protocol.convert import frame_to_sample
 from ahead.protocol.messages import Frame
+from ahead.synth.hand_model import hand_joints
 
 ROOT = Path(__file__).resolve().parent.parent.parent
 SCRIPT = """
@@ -41,7 +43,7 @@ def test_the_client_frame_is_valid_and_its_palm_is_the_injected_one(produced: di
     first, lost = (decode(json.dumps(f)) for f in produced["frames"])
     assert isinstance(first, Frame) and isinstance(lost, Frame)
     hand = np.array(produced["hand"])  # WebXR frame: x right, y up, -z forward
-    palm_xr = (hand[0] + hand[11]) / 2  # wrist and middle proximal
+    palm_xr = (hand[10] + hand[11]) / 2  # WebXR middle metacarpal and proximal: OpenXR's palm
     sample = frame_to_sample(first)
     palm_unity = np.array(first.joints[0])
     assert np.allclose(palm_unity, palm_xr * [1, 1, -1])
@@ -58,3 +60,39 @@ def test_the_browser_clients_node_tests_pass() -> None:
     assert tests, "no node tests found in web/test"
     out = subprocess.run([node, "--test", *tests], cwd=ROOT, capture_output=True, text=True, timeout=120)
     assert out.returncode == 0, out.stdout[-3000:] + out.stderr[-2000:]
+
+
+def test_the_page_sends_the_palm_of_the_hand_the_models_were_trained_on() -> None:
+    """The synthetic hand (ahead/synth/hand_model.py, the training data's) without its palm, as WebXR
+    reports hands: the palm the page rebuilds is the model's palm joint, not the wrist-knuckle midpoint
+    it used to send (about 6 mm away in this hand; the issue measured 1.8 cm on Quest hands)."""
+    node = shutil.which("node")
+    if node is None:
+        pytest.skip("no node on PATH: the browser client's pure functions run under Node 20")
+    rng = np.random.default_rng(5)
+    hands, palms = [], []
+    for _ in range(8):
+        q = rng.normal(size=4)
+        palm = rng.uniform([-0.3, 0.0, -0.3], [0.3, 0.4, 0.3])
+        unity = hand_joints(palm, q / np.linalg.norm(q), rng.uniform(0.01, 0.09), rng.uniform(0.85, 1.15))
+        hands.append((unity[1:] * [1, 1, -1]).tolist())  # WebXR: no palm, z mirrored
+        palms.append(unity[0])
+    script = (
+        "import { frameFromXR } from './web/src/xrframe.js';"
+        "const hands = JSON.parse(process.argv[1]);"
+        "const viewer = { position: [0, 0.5, -0.6], orientation: [0, 0, 0, 1] };"
+        "console.log(JSON.stringify(hands.map((h, i) => frameFromXR(i, h, viewer))));"
+    )
+    out = subprocess.run(
+        [node, "--input-type=module", "-e", script, json.dumps(hands)],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+        check=True,
+    )
+    frames = [decode(json.dumps(f)) for f in json.loads(out.stdout)]
+    for f, palm, hand in zip(frames, palms, hands, strict=True):
+        assert isinstance(f, Frame)
+        assert np.allclose(f.joints[0], palm, atol=1e-9)
+        wrist_knuckle = (np.array(hand[0]) + np.array(hand[11])) / 2 * [1, 1, -1]
+        assert np.linalg.norm(wrist_knuckle - palm) > 0.004  # the definition the page used to send

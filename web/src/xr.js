@@ -9,7 +9,7 @@
 // Before the table is placed, the world hangs in front of the viewer and nothing is sent: the operator
 // pinches (right hand, held PLACE_HOLD_S) on the real table's near edge. The placement is kept for the
 // page's life, through reconnects and later XR sessions.
-import { frameFromXR, XR_JOINTS } from './xrframe.js';
+import { frameFromXR, MIDDLE_METACARPAL, MIDDLE_PROXIMAL, XR_JOINTS } from './xrframe.js';
 import { placementFromEdge, placementFromViewer, toWorld, toWorldQuaternion } from './placement.js';
 import { Interaction, DwellProgress, Grip } from './interaction.js';
 import { unityToXrPosition } from './frames.js';
@@ -167,9 +167,9 @@ export class XrMode {
     this.lastT = t;
     this.client.send(msg);
     this.status.sent.frames += 1;
-    // the raw XR wrist and middle proximal of the last frames sent: the tests recompute the palm from them
+    // the raw XR middle metacarpal and proximal of the last frames sent: the tests recompute the palm
     const raw = hands.hand;
-    this.status.recent.push({ t, wrist: raw?.[0] ?? null, proximal: raw?.[11] ?? null });
+    this.status.recent.push({ t, metacarpal: raw?.[MIDDLE_METACARPAL] ?? null, proximal: raw?.[MIDDLE_PROXIMAL] ?? null });
     if (this.status.recent.length > 600) this.status.recent.shift();
     if (!msg.tracked) this.status.sent.untracked += 1;
     const other = hands.other ? frameFromXR(t, world(hands.other), worldViewer).joints : null;

@@ -1,16 +1,20 @@
 // One WebXR hand + viewer sample -> a protocol `frame` (docs/protocol.md "Hand joints", "Frame").
 //
 // WebXR's XRHand has 25 joints in OpenXR order without the palm: WebXR index i is OpenXR index i + 1.
-// The protocol wants all 26 (palm first) in Unity's frame; the palm is sent as the midpoint of the
-// wrist and the middle proximal joint, as the protocol document says. Positions and the head pose go
-// through the WebXR -> Unity mirror of frames.js. Pure: the XR session code calls it once per frame.
+// The protocol wants all 26 (palm first) in Unity's frame; the palm is sent by its OpenXR definition,
+// the centre of the middle finger's metacarpal (the midpoint of WebXR's middle-finger-metacarpal and
+// middle-finger-phalanx-proximal joints), the palm the training data and the service's rules use.
+// (The wrist-to-knuckle midpoint sits ~1.8 cm from it, toward the wrist.) Positions and the head pose
+// go through the WebXR -> Unity mirror of frames.js. Pure: the XR session code calls it once per frame.
 
 import { xrToUnityPosition, xrToUnityQuaternion } from './frames.js';
 
 export const XR_JOINTS = 25;
 export const PROTOCOL_JOINTS = 26;
-const WRIST = 0; // WebXR indices
-const MIDDLE_PROXIMAL = 11; // OpenXR 12: palm 0, wrist 1, thumb 2-5, index 6-10, middle metacarpal 11, proximal 12
+// WebXR indices (OpenXR index - 1): OpenXR palm 0, wrist 1, thumb 2-5, index 6-10, middle metacarpal 11,
+// middle proximal 12
+export const MIDDLE_METACARPAL = 10;
+export const MIDDLE_PROXIMAL = 11;
 
 /**
  * @param {number} t        headset time, seconds (the XR frame's time / 1000)
@@ -39,10 +43,10 @@ export function frameFromXR(t, joints, viewer, last = null) {
       out[i + 1] = xrToUnityPosition(p);
     }
   });
-  const wrist = joints[WRIST];
+  const metacarpal = joints[MIDDLE_METACARPAL];
   const proximal = joints[MIDDLE_PROXIMAL];
-  if (wrist !== null && proximal !== null) {
-    out[0] = xrToUnityPosition([0, 1, 2].map((k) => (wrist[k] + proximal[k]) / 2));
+  if (metacarpal !== null && proximal !== null) {
+    out[0] = xrToUnityPosition([0, 1, 2].map((k) => (metacarpal[k] + proximal[k]) / 2));
   } else {
     out[0] = hold[0].slice();
     seen[0] = false;

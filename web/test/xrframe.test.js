@@ -17,10 +17,10 @@ test('26 joints: WebXR joint i is protocol joint i + 1, mirrored into Unity', ()
   assert.equal(f.joint_tracked, undefined);
 });
 
-test('the palm is the midpoint of the wrist and the middle proximal joint', () => {
+test('the palm is OpenXR\'s: the centre of the middle metacarpal (its two WebXR joints)', () => {
   const xr = hand();
   const f = frameFromXR(1, xr, viewer);
-  const want = [0, 1, 2].map((k) => (xr[0][k] + xr[11][k]) / 2);
+  const want = [0, 1, 2].map((k) => (xr[10][k] + xr[11][k]) / 2);
   assert.deepEqual(f.joints[0], [want[0], want[1], -want[2]]);
   // and protocol joint 12 (OpenXR middle proximal) is WebXR joint 11
   assert.deepEqual(f.joints[12], [xr[11][0], xr[11][1], -xr[11][2]]);
@@ -46,6 +46,11 @@ test('tracking lost: tracked false, the last joints held', () => {
   assert.equal(f.joint_tracked[12], false);
   assert.equal(f.joint_tracked.filter((x) => !x).length, 2);
   assert.deepEqual(f.joints[12], first.joints[12]);
+  const noWrist = hand();
+  noWrist[0] = null; // the wrist alone: the palm (the metacarpal's centre) is still there
+  const g = frameFromXR(1.06, noWrist, viewer, first.joints);
+  assert.equal(g.tracked, true);
+  assert.equal(g.joint_tracked[1], false);
 });
 
 test('a hand with the wrong joint count is refused', () => {
