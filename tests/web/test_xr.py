@@ -1,6 +1,9 @@
 """The XR mode under an emulated Quest 3 with hand tracking (Meta's iwer, web/src/emulate.js), in Debian's
-chromium: the page places the table from a pinch, then a scripted hand reaches for the red box, pinches
-it, carries it into slot_3 (losing tracking on the way) and lets go.
+chromium: the page places the table, turned 20 degrees, from two pinches on the corners of its near
+edge, then a scripted hand reaches for the red box, pinches it, carries it into slot_3 (losing tracking
+on the way) and lets go; the headset is recentred (iwer's `recenter`, which fires the reference space's
+`reset` as a Quest does), the page stops sending and asks for the table again, and is placed anew; the
+socket drops under it; the XR session ends, which drops the placement.
 
 Checked on the service's side, from its recording: every frame the page sent is valid, its palm is the
 injected hand's (the centre of the middle metacarpal that WebXR reported, put through the table placement and
@@ -53,16 +56,59 @@ DRIVER = """(keys) => {
 }"""
 
 
+def _rot(placement: dict[str, Any]) -> np.ndarray:
+    c, s = np.cos(placement["yaw"]), np.sin(placement["yaw"])
+    return np.array([[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]])  # about +y, as placement.js
+
+
 def _xr_of(placement: dict[str, Any], unity: Any) -> np.ndarray:
-    """A Unity world point -> the XR reference space (placement.js toXr, for the yaw-free placement)."""
-    assert abs(placement["yaw"]) < 1e-9, "the emulated viewer faces -z"
+    """A Unity world point -> the XR reference space (placement.js toXr after the z mirror)."""
     u = np.asarray(unity, dtype=float)
-    return np.array([u[0], u[1], -u[2]]) + np.asarray(placement["origin"])
+    return _rot(placement) @ np.array([u[0], u[1], -u[2]]) + np.asarray(placement["origin"])
 
 
 def _unity_of(placement: dict[str, Any], xr: Any) -> np.ndarray:
-    w = np.asarray(xr, dtype=float) - np.asarray(placement["origin"])
+    w = _rot(placement).T @ (np.asarray(xr, dtype=float) - np.asarray(placement["origin"]))
     return np.array([w[0], w[1], -w[2]])
+
+
+HAND = "window.ahead.xrDevice.hands.right"
+HAND_AT = f"() => {{ const d = {HAND}.position; return [d.x, d.y, d.z]; }}"
+TABLE_YAW = 0.35  # the real table is turned ~20 degrees from the way the headset faces
+
+
+async def _place(page: Any, yaw: float, length: float) -> dict[str, Any]:
+    """Pinch-and-hold where the right hand is (one corner), open, move ``length`` metres along the edge
+    turned ``yaw`` (XR), pinch-and-hold (the other); returns the placement the page made and the
+    pinch point's offset from the emulated hand's position."""
+    placed = await page.evaluate("window.ahead.xr.placements")
+    await page.evaluate(f"() => {HAND}.updatePinchValue(1)")
+    await page.wait_for_function("() => window.ahead.xr.placing === 'second'", timeout=10_000)
+    joints = np.array(await page.evaluate("window.ahead.xr.lastJointsXr"))
+    hand = np.array(await page.evaluate(HAND_AT))
+    offset = (joints[4] + joints[9]) / 2 - hand  # thumb and index tips
+    await page.evaluate(f"() => {HAND}.updatePinchValue(0)")
+    frames = await page.evaluate("window.ahead.xr.xrFrames")
+    await page.wait_for_function(f"() => window.ahead.xr.xrFrames > {frames + 3}", timeout=10_000)
+    b = hand + length * np.array([np.cos(yaw), 0.0, -np.sin(yaw)])
+    await page.evaluate(
+        f"() => {{ {HAND}.position.set({b[0]}, {b[1]}, {b[2]}); {HAND}.updatePinchValue(1); }}"
+    )
+    await page.wait_for_function(f"() => window.ahead.xr.placements === {placed + 1}", timeout=10_000)
+    await page.evaluate(f"() => {HAND}.updatePinchValue(0)")
+    log = await page.evaluate("window.ahead.xr.placementLog")
+    return {"placement": log[-1], "offset": offset}
+
+
+def _check_placement(placement: dict[str, Any], yaw: float) -> None:
+    """The edge's centre, a fingertip radius down, is the protocol's near-edge centre; the world faces
+    across the edge."""
+    (a, b) = (np.array(c["point"]) for c in placement["corners"])
+    radius = np.mean([c["radius"] for c in placement["corners"]])
+    assert 0.0 < radius < 0.03, radius  # iwer's joint radius, not the fallback's absence
+    centre = (a + b) / 2 - [0.0, radius, 0.0]
+    assert np.allclose(_unity_of(placement, centre), [0.0, 0.0, -0.45], atol=1e-6)
+    assert abs(placement["yaw"] - yaw) < 1e-6, placement["yaw"]
 
 
 async def test_the_xr_mode_streams_the_hand_and_the_interaction(
@@ -92,26 +138,17 @@ async def test_the_xr_mode_streams_the_hand_and_the_interaction(
             await page.click("#enter-xr")
             await page.wait_for_function("() => window.ahead.xr.hands === 2", timeout=20_000)
 
-            # 1. place the table: pinch and hold where the hand is
-            await page.evaluate("() => window.ahead.xrDevice.hands.right.updatePinchValue(1)")
-            await page.wait_for_function("() => window.ahead.xr.placed", timeout=10_000)
-            state = await page.evaluate(
-                "() => { const d = window.ahead.xrDevice.hands.right.position;"
-                " return {placement: window.ahead.xr.placement, joints: window.ahead.xr.lastJointsXr,"
-                " hand: [d.x, d.y, d.z]}; }"
-            )
-            placement = state["placement"]
-            joints = np.array(state["joints"])
-            pinch_offset = (joints[4] + joints[9]) / 2 - np.array(state["hand"])  # thumb and index tips
-            # the pinch is the near edge: table top at its height
-            assert np.allclose(_unity_of(placement, (joints[4] + joints[9]) / 2), [0, 0, -0.45], atol=2e-3)
+            # 1. place the table: two held pinches on the corners of its (turned) near edge
+            placed = await _place(page, TABLE_YAW, 0.9)
+            placement, pinch_offset = placed["placement"], placed["offset"]
+            _check_placement(placement, TABLE_YAW)
             await page.wait_for_function("() => window.ahead.connected", timeout=10_000)
+            start = await page.evaluate(HAND_AT)
 
             # 2. reach, pinch the box, carry it to the slot (tracking lost on the way), let go
             def at(unity: Any) -> list[float]:
                 return list(_xr_of(placement, unity) - pinch_offset)
 
-            start = state["hand"]
             above = [box.position[0], 0.22, box.position[2]]
             grasp = [box.position[0], box.position[1] + 0.02, box.position[2]]
             mid = [0.5 * (grasp[0] + slot.centre[0]), 0.25, 0.5 * (grasp[2] + slot.centre[2])]
@@ -143,7 +180,38 @@ async def test_the_xr_mode_streams_the_hand_and_the_interaction(
                 " box: a.twin.items.get('red_box').mesh.position.toArray()}; }"
             )
 
-            # 3. the socket drops under the page: it reconnects as the controller and streams on
+            # 3. the operator recentres: the page stops sending at once and asks for the table again
+            before = await page.evaluate("window.ahead.xr.sent.frames")
+            # the operator has moved since the placement: a recenter shifts and turns the whole world
+            await page.evaluate(
+                "() => { const d = window.ahead.xrDevice; d.position.x += 0.3; d.position.z -= 0.2;"
+                " d.recenter(); }"
+            )
+            await page.wait_for_function(
+                "() => window.ahead.xr.recentred === 1 && !window.ahead.xr.placed", timeout=10_000
+            )
+            unplaced_at = await page.evaluate("[window.ahead.xr.sent.frames, window.ahead.xr.xrFrames]")
+            assert unplaced_at[0] - before <= 2, "frames went on after the recenter"  # the frame in flight
+            await page.wait_for_function(
+                f"() => window.ahead.xr.xrFrames > {unplaced_at[1] + 10}", timeout=10_000
+            )
+            assert await page.evaluate("window.ahead.xr.sent.frames") == unplaced_at[0]
+            again = await _place(page, 0.0, 0.7)
+            _check_placement(again["placement"], 0.0)
+            # ... and places it again from inside XR: an index fingertip held on the amber button
+            tip = np.array((await page.evaluate("window.ahead.xr.lastJointsXr"))[9])
+            hand = np.array(await page.evaluate(HAND_AT))
+            button = _xr_of(again["placement"], [-0.32, 0.02, -0.4]) - (tip - hand)
+            await page.evaluate(f"() => {HAND}.position.set({button[0]}, {button[1]}, {button[2]})")
+            await page.wait_for_function("() => !window.ahead.xr.placed", timeout=10_000)
+            await page.evaluate(f"() => {HAND}.position.set({hand[0]}, {hand[1]}, {hand[2]})")
+            again = await _place(page, -0.2, 0.8)
+            _check_placement(again["placement"], -0.2)
+            await page.wait_for_function(
+                f"() => window.ahead.xr.sent.frames > {unplaced_at[0] + 5}", timeout=10_000
+            )
+
+            # 4. the socket drops under the page: it reconnects as the controller and streams on
             first = await page.evaluate("window.ahead.sessionId")
             assert service.controller is not None
             service.controller.connection.transport.abort()
@@ -156,6 +224,12 @@ async def test_the_xr_mode_streams_the_hand_and_the_interaction(
                 f"() => window.ahead.xr.sent.frames > {streamed + 5}", timeout=10_000
             )
             assert await page.evaluate("window.ahead.welcome.role") == "controller"
+
+            # 5. the XR session ends: the placement goes with it (a new session's origin may differ)
+            await page.evaluate("() => window.ahead.twin.renderer.xr.getSession().end()")
+            await page.wait_for_function(
+                "() => !window.ahead.xr.active && !window.ahead.xr.placed", timeout=10_000
+            )
         finally:
             await browser.close()
 
@@ -198,6 +272,7 @@ async def test_the_xr_mode_streams_the_hand_and_the_interaction(
         f = by_t.get(r["t"])
         if f is None or r["metacarpal"] is None or r["proximal"] is None or not f.tracked:
             continue
+        assert r["placement"] == 1  # state read before the recenter: all under the first placement
         palm = _unity_of(placement, (np.array(r["metacarpal"]) + np.array(r["proximal"])) / 2)
         assert np.allclose(f.joints[0], palm, atol=1e-6), (f.t, f.joints[0], palm)
         checked += 1

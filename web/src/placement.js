@@ -33,14 +33,6 @@ export function placementFromViewer(viewer) {
   return make(viewerYaw(viewer.orientation), viewer.position, EYES);
 }
 
-/**
- * The operator pinched on the real table's near edge, at `point` (XR): the table top is at that height,
- * its near edge's centre there, and the world faces where the viewer faces.
- */
-export function placementFromEdge(point, viewerOrientation) {
-  return make(viewerYaw(viewerOrientation), point, [0, 0, NEAR_EDGE_Z]);
-}
-
 /** An XR reference-space point -> the twin's world frame (three.js axes; frames.js mirrors to Unity). */
 export function toWorld(placement, p) {
   const d = [p[0] - placement.origin[0], p[1] - placement.origin[1], p[2] - placement.origin[2]];
@@ -56,4 +48,79 @@ export function toWorldQuaternion(placement, q) {
 export function toXr(placement, p) {
   const r = rotateVector(placement.quaternion, p);
   return [r[0] + placement.origin[0], r[1] + placement.origin[1], r[2] + placement.origin[2]];
+}
+
+export const MIN_EDGE_M = 0.3; // two corners closer than this are one pinch twice, not a table edge
+export const TIP_RADIUS_M = 0.008; // a fingertip joint's radius when the runtime gives none (WebXR: radius)
+
+/**
+ * Two-point placement: the operator pinched the two corners of the real table's near edge, `a` and `b`
+ * (XR, pinch points), in either order. The edge's centre is the protocol's near-edge centre, the table
+ * top is the pinches' height less the fingertip radius (WebXR joint poses are the joints' centres,
+ * one radius above the pad that touches the table), and the world faces across the edge away from the
+ * viewer: the heading comes from the table itself, not the head (10 deg of head yaw is 10 cm at the far
+ * edge). Returns null for corners closer than MIN_EDGE_M.
+ */
+export function placementFromCorners(a, b, viewerPosition, tipRadius = TIP_RADIUS_M) {
+  const d = [b[0] - a[0], b[2] - a[2]];
+  const length = Math.hypot(d[0], d[1]);
+  if (length < MIN_EDGE_M) return null;
+  const mid = [(a[0] + b[0]) / 2, (a[1] + b[1]) / 2 - tipRadius, (a[2] + b[2]) / 2];
+  // the horizontal normal of the edge that points away from the viewer is the world's forward (-z)
+  let f = [-d[1] / length, d[0] / length];
+  if (f[0] * (mid[0] - viewerPosition[0]) + f[1] * (mid[2] - viewerPosition[2]) < 0) f = [-f[0], -f[1]];
+  return make(Math.atan2(-f[0], -f[1]), mid, [0, 0, NEAR_EDGE_Z]);
+}
+
+/**
+ * The placement procedure, one call per XR frame (pure): two held pinches on the corners of the near
+ * edge. step({t, pinch, point, radius, viewer}) -> {placement | null, corners (with it), stage,
+ * corner (the first, once held) | null, holding, message};
+ * `pinch`: the pinch is closed this frame; `point`: the pinch point (XR); `radius`: the tips' radius.
+ */
+export class TablePlacer {
+  constructor(holdS = 0.5) {
+    this.holdS = holdS;
+    this.reset();
+  }
+
+  reset(reason = null) {
+    this.corners = [];
+    this.since = null;
+    this.armed = true; // a pinch must open before the next corner counts
+    this.reason = reason; // why the table has to be placed (again), shown to the operator
+    this.error = null;
+  }
+
+  step({ t, pinch, point, radius, viewer }) {
+    let placement = null;
+    let corners = null; // the two corners a placement was made from, for the record
+    if (!pinch || !point) {
+      this.since = null;
+      this.armed = true;
+    } else if (this.armed) {
+      this.since ??= t;
+      if (t - this.since >= this.holdS) {
+        this.armed = false;
+        this.since = null;
+        this.corners.push({ point: point.slice(), radius });
+        if (this.corners.length === 2) {
+          const [a, b] = this.corners;
+          placement = placementFromCorners(a.point, b.point, viewer.position, (a.radius + b.radius) / 2);
+          corners = this.corners;
+          this.corners = [];
+          this.error = placement ? null : `the corners were less than ${MIN_EDGE_M * 100} cm apart: pinch them again`;
+        }
+      }
+    }
+    const stage = this.corners.length === 0 ? 'first' : 'second';
+    const corner = this.corners[0]?.point ?? null;
+    return { placement, corners, stage, corner, holding: this.since !== null, message: this.message(stage) };
+  }
+
+  message(stage) {
+    return stage === 'first'
+      ? 'Pinch one corner of the near edge of the real table, palm down, and hold it.'
+      : 'Now pinch the other corner of the same edge and hold it.';
+  }
 }

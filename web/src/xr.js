@@ -7,17 +7,23 @@
 // robot and the intents from what the service sends, under the placed world group.
 //
 // Before the table is placed, the world hangs in front of the viewer and nothing is sent: the operator
-// pinches (right hand, held PLACE_HOLD_S) on the real table's near edge. The placement is kept for the
-// page's life, through reconnects and later XR sessions.
+// pinches (palm down, either hand, each held PLACE_HOLD_S) the two corners of the real table's near
+// edge (placement.js TablePlacer). The placement holds through reconnects within one XR session; it
+// is dropped, and nothing is sent until the table is placed again, when the session ends (a new
+// session's local-floor origin and heading need not match the old one) and when the reference space
+// fires `reset` (the user recentred, e.g. a long press of the Meta button: every pose moved with it).
 import { frameFromXR, MIDDLE_METACARPAL, MIDDLE_PROXIMAL, XR_JOINTS } from './xrframe.js';
-import { placementFromEdge, placementFromViewer, toWorld, toWorldQuaternion } from './placement.js';
+import { placementFromViewer, TablePlacer, TIP_RADIUS_M, toWorld, toWorldQuaternion } from './placement.js';
 import { Interaction, DwellProgress, Grip } from './interaction.js';
 import { unityToXrPosition } from './frames.js';
 import { TextPanel, ExecuteButton, DwellBar } from './xrpanel.js';
 
 export const PLACE_HOLD_S = 0.5;
+const INDEX_TIP_XR = 9; // WebXR index-finger-tip
 const PANEL_AT = [0, 0.42, 0.55]; // Unity: above the far side of the table, facing the operator
 const BUTTON_AT = [0.32, 0.02, -0.4]; // Unity: the ui interface's execute button, near right corner
+const REPLACE_AT = [-0.32, 0.02, -0.4]; // Unity: "place the table again", near left corner
+export const REPLACE_HOLD_S = 1.5; // a fingertip held on it this long (a resting hand brushes it for less)
 
 /** The session modes this browser offers, best first: passthrough AR, then VR. */
 export async function xrModes(xr = navigator.xr) {
@@ -51,14 +57,16 @@ export class XrMode {
     this.panel = new TextPanel();
     this.button = new ExecuteButton();
     this.dwellBar = new DwellBar();
+    this.replaceButton = new ExecuteButton(0.025, { color: 0xffb000, emissive: 0x3a2800, kind: 'replaceButton' });
+    this.replaceSince = null;
     this.interaction = new Interaction();
     this.dwell = null;
-    this.placeGrip = new Grip();
-    this.pinchSince = null;
+    this.placeGrips = { left: new Grip(), right: new Grip() };
+    this.placer = new TablePlacer(PLACE_HOLD_S);
     this.last = null; // the previous frame's 26 protocol joints (held through tracking loss)
     this.lastT = -1;
     // what the tests and the HUD read (window.ahead.xr)
-    this.status = { active: false, mode: null, placed: false, sent: { frames: 0, untracked: 0, events: [], selects: [] }, lastFrame: null, lastJointsXr: null, recent: [], hands: 0 };
+    this.status = { active: false, mode: null, placed: false, placements: 0, placementLog: [], placing: 'first', recentred: 0, xrFrames: 0, sent: { frames: 0, untracked: 0, events: [], selects: [] }, lastFrame: null, lastJointsXr: null, recent: [], hands: 0 };
   }
 
   /** Enter the immersive session (call from a user gesture on a headset). */
@@ -77,10 +85,18 @@ export class XrMode {
     renderer.xr.setReferenceSpaceType('local-floor');
     renderer.xr.setFramebufferScaleFactor(this.scale);
     await renderer.xr.setSession(session);
+    // A recenter moves the reference space's origin and heading: the placement no longer matches the
+    // real table. Asking again is safe whatever the runtime says in event.transform (often null).
+    this.refSpace = renderer.xr.getReferenceSpace();
+    this.refSpace?.addEventListener('reset', () => {
+      this.status.recentred += 1;
+      this.unplace('the headset was recentred');
+    });
     this.twin.setPassthrough(mode === 'immersive-ar');
     const world = this.twin.world;
-    world.add(this.panel.mesh, this.dwellBar.group);
+    world.add(this.panel.mesh, this.dwellBar.group, this.replaceButton.mesh);
     this.panel.mesh.position.set(...unityToXrPosition(PANEL_AT));
+    this.replaceButton.mesh.position.set(...unityToXrPosition(REPLACE_AT));
     const rate = Number.isFinite(session.frameRate) && session.frameRate > 0 ? session.frameRate : 72;
     this.client = this.connect('controller', { trackingHz: Math.min(120, Math.max(30, rate)), handedness: this.handedness });
     this.client.on('welcome', (m) => this._welcome(m));
@@ -93,11 +109,22 @@ export class XrMode {
     if (this.session) await this.session.end();
   }
 
+  /** Forget the table placement (why: shown to the operator); nothing is sent until it is placed again. */
+  unplace(why) {
+    this.placement = null;
+    this.replaceSince = null;
+    this.status.placed = false;
+    this.status.placement = null;
+    this.placer.reset(why);
+    this.last = null;
+  }
+
   _ended() {
+    this.unplace('this is a new XR session');
     this.twin.onFrame = null;
     this.twin.setPlacement(null);
     this.twin.setPassthrough(false);
-    this.twin.world.remove(this.panel.mesh, this.dwellBar.group, this.button.mesh);
+    this.twin.world.remove(this.panel.mesh, this.dwellBar.group, this.button.mesh, this.replaceButton.mesh);
     this.session = null;
     this.status.active = false;
     this.connect('observer', {});
@@ -117,21 +144,26 @@ export class XrMode {
     this.last = null;
   }
 
-  /** The operating hand's (and the other hand's) 25 joint positions in the reference space, or null. */
+  /** The operating hand's (and the other hand's) 25 joint positions in the reference space, or null,
+   *  and each hand's fingertip radius (thumb and index tips; WebXR joint poses carry it). */
   _hands(frame, ref) {
-    const out = { hand: null, other: null, count: 0 };
+    const out = { hand: null, other: null, count: 0, radius: {} };
     for (const source of this.session.inputSources) {
       if (!source.hand) continue;
       out.count += 1;
       const joints = [];
+      const radii = [];
       let any = false;
       for (const space of source.hand.values()) {
         const pose = frame.getJointPose(space, ref);
         const p = pose ? [pose.transform.position.x, pose.transform.position.y, pose.transform.position.z] : null;
         any ||= p !== null;
         joints.push(p);
+        radii.push(pose && Number.isFinite(pose.radius) ? pose.radius : null);
       }
       if (!any || joints.length !== XR_JOINTS) continue;
+      const tips = [radii[4], radii[9]].filter((r) => r !== null && r > 0 && r < 0.03);
+      out.radius[source.handedness] = tips.length ? tips.reduce((a, b) => a + b, 0) / tips.length : TIP_RADIUS_M;
       if (source.handedness === this.handedness) out.hand = joints;
       else out.other = joints;
     }
@@ -142,6 +174,7 @@ export class XrMode {
     const ref = this.twin.renderer.xr.getReferenceSpace();
     const pose = ref && frame.getViewerPose(ref);
     if (!pose) return; // the headset lost its own tracking: no frame to send
+    this.status.xrFrames += 1;
     const p = pose.transform.position;
     const o = pose.transform.orientation;
     const viewer = { position: [p.x, p.y, p.z], orientation: [o.x, o.y, o.z, o.w] };
@@ -151,11 +184,15 @@ export class XrMode {
     this.status.viewer = viewer;
     const t = time / 1000;
     if (!this.placement) {
-      this._place(t, viewer, hands.hand);
+      this._place(t, viewer, hands);
       return;
     }
     const world = (joints) => joints && joints.map((q) => (q === null ? null : toWorld(this.placement, q)));
     const worldViewer = { position: toWorld(this.placement, viewer.position), orientation: toWorldQuaternion(this.placement, viewer.orientation) };
+    if (this._replaceHeld(t, [world(hands.hand), world(hands.other)])) {
+      this.unplace('you asked for it');
+      return;
+    }
     const msg = frameFromXR(t, world(hands.hand), worldViewer, this.last);
     this.last = msg.joints;
     this.twin.setHand(msg);
@@ -169,7 +206,7 @@ export class XrMode {
     this.status.sent.frames += 1;
     // the raw XR middle metacarpal and proximal of the last frames sent: the tests recompute the palm
     const raw = hands.hand;
-    this.status.recent.push({ t, metacarpal: raw?.[MIDDLE_METACARPAL] ?? null, proximal: raw?.[MIDDLE_PROXIMAL] ?? null });
+    this.status.recent.push({ t, placement: this.status.placements, metacarpal: raw?.[MIDDLE_METACARPAL] ?? null, proximal: raw?.[MIDDLE_PROXIMAL] ?? null });
     if (this.status.recent.length > 600) this.status.recent.shift();
     if (!msg.tracked) this.status.sent.untracked += 1;
     const other = hands.other ? frameFromXR(t, world(hands.other), worldViewer).joints : null;
@@ -185,40 +222,54 @@ export class XrMode {
     this._show();
   }
 
+  /** An index fingertip (either hand, twin world frame) held on the re-place button REPLACE_HOLD_S. */
+  _replaceHeld(t, hands) {
+    const at = unityToXrPosition(REPLACE_AT);
+    const r = this.replaceButton.radius + 0.015;
+    const touching = hands.some((h) => h?.[INDEX_TIP_XR] && Math.hypot(...[0, 1, 2].map((k) => h[INDEX_TIP_XR][k] - at[k])) < r);
+    if (!touching) {
+      this.replaceSince = null;
+      return false;
+    }
+    this.replaceSince ??= t;
+    return t - this.replaceSince >= REPLACE_HOLD_S;
+  }
+
   _send(msg, log) {
     if (this.client.send(msg)) log.push(msg);
   }
 
-  /** Table placement: the world follows the viewer until a pinch held PLACE_HOLD_S fixes it there. */
-  _place(t, viewer, hand) {
-    const preview = placementFromViewer(viewer);
-    this.twin.setPlacement(preview);
-    let joints = null;
-    if (hand && hand[0] && hand[11]) {
-      // the grip rules read protocol joints; for a pinch only distances matter, so XR positions do
-      joints = frameFromXR(t, hand, viewer).joints;
+  /** Table placement: the world follows the viewer until two held pinches mark the near edge. */
+  _place(t, viewer, hands) {
+    this.twin.setPlacement(placementFromViewer(viewer));
+    // either hand may place; the grip rules read protocol joints, and for a pinch only distances matter
+    let pinch = null;
+    for (const [side, raw] of [[this.handedness, hands.hand], [this.handedness === 'right' ? 'left' : 'right', hands.other]]) {
+      const grip = this.placeGrips[side];
+      grip.update(raw && raw[4] && raw[9] ? frameFromXR(t, raw, viewer).joints : null);
+      if (!pinch && grip.pinch && raw?.[4] && raw?.[9]) pinch = { raw, radius: hands.radius?.[side] };
     }
-    this.placeGrip.update(joints);
-    if (this.placeGrip.pinch && joints) {
-      this.pinchSince ??= t;
-      if (t - this.pinchSince >= PLACE_HOLD_S) {
-        const tip = [4, 9].map((i) => hand[i]); // thumb and index tips (WebXR indices)
-        const point = [0, 1, 2].map((k) => (tip[0][k] + tip[1][k]) / 2);
-        this.placement = placementFromEdge(point, viewer.orientation);
-        this.twin.setPlacement(this.placement);
-        this.status.placed = true;
-        this.status.placement = this.placement;
-        // the placing pinch must open before it can grasp anything
-        this.interaction.grip.pinch = true;
-      }
-    } else {
-      this.pinchSince = null;
+    const point = pinch ? [0, 1, 2].map((k) => (pinch.raw[4][k] + pinch.raw[9][k]) / 2) : null; // thumb and index tips
+    const step = this.placer.step({ t, pinch: Boolean(pinch), point, radius: pinch?.radius ?? TIP_RADIUS_M, viewer });
+    this.status.placing = step.stage;
+    if (step.placement) {
+      this.placement = step.placement;
+      this.twin.setPlacement(this.placement);
+      this.status.placed = true;
+      this.status.placements += 1;
+      this.status.placement = this.placement;
+      this.status.placementLog.push({ ...this.placement, corners: step.corners });
+      // the placing pinch must open before it can grasp anything
+      this.interaction.grip.pinch = true;
+      this.placer.reason = null;
+      return;
     }
-    this.panel.show([
-      ['Place the table', '#ffb000'],
-      ['Pinch on the near edge of the real table with your right hand and hold it.'],
-      [hand ? (this.pinchSince !== null ? 'Hold...' : 'Hand tracked.') : 'Show your hand to the headset.', hand ? '#4ade80' : '#f87171'],
-    ]);
+    const lines = [['Place the table', '#ffb000']];
+    if (this.placer.reason) lines.push([`Again: ${this.placer.reason}.`, '#ffb000']);
+    if (this.placer.error) lines.push([this.placer.error, '#f87171']);
+    lines.push([step.message]);
+    lines.push([hands.hand || hands.other ? (step.holding ? 'Hold...' : 'Hand tracked.') : 'Show your hand to the headset.', hands.hand || hands.other ? '#4ade80' : '#f87171']);
+    this.panel.show(lines);
   }
 
   _show() {
@@ -236,6 +287,7 @@ export class XrMode {
     }
     const e = s.errors[s.errors.length - 1];
     if (e) lines.push([`${e.code}: ${e.message}`.slice(0, 90), '#f87171']);
+    if (this.replaceSince !== null) lines.push(['keep touching the amber button to place the table again', '#ffb000']);
     this.panel.show(lines);
   }
 }

@@ -41,11 +41,11 @@ export class TextPanel {
 }
 
 export class ExecuteButton {
-  constructor(radius = 0.03) {
+  constructor(radius = 0.03, { color = 0x3b6fd6, emissive = 0x0b1a3a, kind = 'executeButton' } = {}) {
     this.radius = radius;
-    this.material = new THREE.MeshStandardMaterial({ color: 0x3b6fd6, emissive: 0x0b1a3a });
+    this.material = new THREE.MeshStandardMaterial({ color, emissive });
     this.mesh = new THREE.Mesh(new THREE.CylinderGeometry(radius, radius, 0.015, 32), this.material);
-    this.mesh.userData = { kind: 'executeButton' };
+    this.mesh.userData = { kind };
   }
 }
 

@@ -1,16 +1,17 @@
 // node --test web/test/: the table placement and the interaction rules (pure, no browser).
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { placementFromEdge, placementFromViewer, toWorld, toXr, toWorldQuaternion, viewerYaw, NEAR_EDGE_Z, EYES } from '../src/placement.js';
+import { placementFromCorners, placementFromViewer, toWorld, toXr, toWorldQuaternion, viewerYaw, NEAR_EDGE_Z, EYES } from '../src/placement.js';
 import { Interaction, DwellProgress, Grip, boxDistance } from '../src/interaction.js';
 import { rotateVector } from '../src/frames.js';
 
 const close = (a, b, eps = 1e-9) => a.forEach((x, i) => assert.ok(Math.abs(x - b[i]) <= eps, `${a} vs ${b}`));
 const yaw = (a) => [0, Math.sin(a / 2), 0, Math.cos(a / 2)];
 
-test('placement: the pinched point is the near edge, the viewer yaw is the world forward', () => {
+test('placement: the pinched edge centre is the near edge, the table faces away from the viewer', () => {
   const point = [0.4, 0.74, -1.1];
-  const p = placementFromEdge(point, yaw(Math.PI / 2)); // viewer turned 90 deg left: forward is XR -x
+  // an edge along XR z with the viewer on its +x side: the world forward is XR -x
+  const p = placementFromCorners([point[0], point[1], point[2] - 0.5], [point[0], point[1], point[2] + 0.5], [1.0, 1.2, -1.1], 0);
   close(toWorld(p, point), [0, 0, -NEAR_EDGE_Z]); // three.js frame: Unity z -> -z
   // one metre forward of the viewer is one metre further along the world's forward (three.js -z)
   close(toWorld(p, [point[0] - 1, point[1], point[2]]), [0, 0, -NEAR_EDGE_Z - 1], 1e-12);
