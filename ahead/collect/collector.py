@@ -106,9 +106,10 @@ class Collector:
         done = self.state is CollectState.DONE
         obj, slot = (None, None) if done else self.target
         text = {
-            CollectState.IDLE: "pinch with the left hand to start, then move the red object to the red slot",
+            CollectState.IDLE: "pinch with the left hand, palm down, to start; then move the red object "
+            "to the red slot",
             CollectState.RECORDING: "recording: grasp, carry and release",
-            CollectState.CONFIRM: "left-hand pinch to redo this trial, left-hand grasp to go on",
+            CollectState.CONFIRM: "left-hand pinch (palm down) to redo this trial, left-hand fist to go on",
             CollectState.DONE: "all trials recorded, thank you",
         }[self.state]
         return Cue(

@@ -293,9 +293,9 @@ minor versions only add optional fields, and the server's `welcome.protocol` tel
 WebXR index i is OpenXR index i+1, and the palm is sent by its OpenXR definition, the centre of the
 middle finger's metacarpal: the midpoint of WebXR's `middle-finger-metacarpal` and
 `middle-finger-phalanx-proximal` joints (the models were trained on that palm; the wrist-knuckle
-midpoint is 1-2 cm off, toward the wrist). The intent model uses the 21 joints without metacarpals (third column), with the graph
-edges (model indices) {edges}. A left-handed operator sends its left hand with `hello.handedness = "left"`;
-the server mirrors it into the right-hand convention.
+midpoint is 1-2 cm off, toward the wrist). The intent model uses the 21 joints without metacarpals
+(third column), with the graph edges (model indices) {edges}. A left-handed operator sends its left
+hand with `hello.handedness = "left"`; the server mirrors it into the right-hand convention.
 
 | OpenXR index | joint | model index |
 |---|---|---|
@@ -337,12 +337,15 @@ Its `welcome` has `mode: "collect"`, and after the `scene` it sends a `cue`. A h
 
 1. shows the cued target object (a red sphere above it; other objects grey spheres) and the cued slot
    (red; other slots cyan), and the cue's `message`;
-2. on a left-hand pinch while `idle`, sends `event` `trial_start` (the cue turns `recording`: turn the
-   target sphere green);
+2. on a left-hand pinch with the palm down while `idle`, sends `event` `trial_start` (the cue turns
+   `recording`: turn the target sphere green). Never on a pinch with the palm facing the headset: on a
+   Quest that is the system's gesture (the left hand's leaves the immersive session, the right hand's
+   opens the menu), so the app would act on it as the headset does;
 3. streams frames as always, and the right hand's `grasp`, `slot_entry` (turn the slot green) and
    `release` events; the `release` ends the recording and the cue turns `confirm` (orange);
-4. on a left-hand pinch while `confirm`, sends `trial_redo` (the same trial again); on a left-hand
-   grasp, `trial_advance` (the next trial; a new `scene` message arrives when the scene changes);
+4. on a left-hand palm-down pinch while `confirm`, sends `trial_redo` (the same trial again); on a
+   left-hand grasp (a fist), `trial_advance` (the next trial; a new `scene` message arrives when the
+   scene changes);
 5. stops when the cue is `done`.
 
 A `trial_redo` while `recording` abandons the take. `trial_*` events sent to a server that is not

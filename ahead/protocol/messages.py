@@ -140,8 +140,8 @@ class Event(_ClientMessage):
     type: Literal["event"] = "event"
     t: Timestamp
     kind: Literal["grasp", "release", "slot_entry", "trial_start", "trial_redo", "trial_advance"] = Field(
-        description="grasp/release/slot_entry from the interaction; trial_start (left-hand pinch), "
-        "trial_redo (left-hand pinch after a trial) and trial_advance (left-hand grasp) drive data "
+        description="grasp/release/slot_entry from the interaction; trial_start (left-hand palm-down "
+        "pinch), trial_redo (the same after a trial) and trial_advance (left-hand grasp) drive data "
         "collection and are only accepted by `ahead collect`"
     )
     object_id: Identifier | None = Field(

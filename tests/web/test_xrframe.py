@@ -96,3 +96,40 @@ def test_the_page_sends_the_palm_of_the_hand_the_models_were_trained_on() -> Non
         assert np.allclose(f.joints[0], palm, atol=1e-9)
         wrist_knuckle = (np.array(hand[0]) + np.array(hand[11])) / 2 * [1, 1, -1]
         assert np.linalg.norm(wrist_knuckle - palm) > 0.004  # the definition the page used to send
+
+
+def test_the_pages_palm_normal_is_the_hand_models_for_either_hand() -> None:
+    """web/src/interaction.js palmNormal (what tells a palm-down pinch from the Quest's palm-facing
+    system gesture) on the synthetic hand at random orientations, and on its mirror image as a left
+    hand: the normal is the model's (ahead/synth/hand_model.py PALM_NORMAL, turned with the hand)."""
+    from ahead.core.geometry import rotate
+    from ahead.synth.hand_model import PALM_NORMAL
+
+    node = shutil.which("node")
+    if node is None:
+        pytest.skip("no node on PATH: the browser client's pure functions run under Node 20")
+    rng = np.random.default_rng(9)
+    hands, normals = [], []
+    for _ in range(12):
+        q = rng.normal(size=4)
+        q /= np.linalg.norm(q)
+        joints = hand_joints(rng.uniform(-0.3, 0.3, 3), q, rng.uniform(0.01, 0.09), rng.uniform(0.85, 1.15))
+        n = rotate(q, PALM_NORMAL)
+        hands.append({"side": "right", "joints": joints.tolist()})
+        normals.append(n)
+        hands.append({"side": "left", "joints": (joints * [-1, 1, 1]).tolist()})  # mirrored in x
+        normals.append(n * [-1, 1, 1])
+    script = (
+        "import { palmNormal } from './web/src/interaction.js';"
+        "const hands = JSON.parse(process.argv[1]);"
+        "console.log(JSON.stringify(hands.map((h) => palmNormal(h.joints, h.side))));"
+    )
+    out = subprocess.run(
+        [node, "--input-type=module", "-e", script, json.dumps(hands)],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+        check=True,
+    )
+    for got, want in zip(json.loads(out.stdout), normals, strict=True):
+        assert float(np.dot(got, want)) > 0.9, (got, want)  # knuckle-plane normal vs the model's

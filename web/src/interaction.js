@@ -8,8 +8,11 @@
 //   object's box grown by REACH; the nearest such object is taken and carried rigidly with the grip point;
 // - slot_entry: the carried object's centre enters a slot's sphere (once per entry);
 // - release: the grip opens while carrying; the object stays where it was let go.
-// The other hand drives `ahead collect`: a pinch sends trial_start (cue idle) or trial_redo (cue
-// recording or confirm), a grab trial_advance (cue confirm).
+// The other hand drives `ahead collect`: a palm-down pinch sends trial_start (cue idle) or trial_redo
+// (cue recording or confirm), a grab trial_advance (cue confirm).
+// A pinch with the palm facing the headset is the Quest's own system gesture (left hand: leave the
+// immersive session; right: the menu; Meta's hand-tracking docs): no rule here asks for one, and one
+// never grasps or starts a trial, so the system's action is never also ours.
 // With the ui interface the operating hand does not grasp: its index fingertip touching an object or a
 // slot selects it (`select`), touching the execute button executes the selection.
 import { rotateVector, quatConjugate } from './frames.js';
@@ -21,10 +24,17 @@ export const GRAB_OPEN = 0.085;
 export const REACH = 0.03; // grip point within this of an object's box counts as touching it
 export const POKE = 0.015; // index fingertip within this of an object/slot/button selects it
 
+export const FACING = 0.5; // cos 60 deg: the palm normal this close to the direction of the head
+export const DOWN = 0.5; // a palm "down": its normal's downward component at least this
+
 const PALM = 0;
+const WRIST = 1;
 const THUMB_TIP = 5;
+const INDEX_PROXIMAL = 7;
 const INDEX_TIP = 10;
+const LITTLE_PROXIMAL = 22;
 const TIPS = [10, 15, 20, 25];
+const cross = (a, b) => [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
 
 const sub = (a, b) => [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
 const add = (a, b) => [a[0] + b[0], a[1] + b[1], a[2] + b[2]];
@@ -36,6 +46,34 @@ export function boxDistance(p, obj) {
   const local = rotateVector(quatConjugate(obj.rotation), sub(p, obj.position));
   const out = local.map((c, k) => Math.max(Math.abs(c) - obj.size[k] / 2, 0));
   return Math.hypot(...out);
+}
+
+/**
+ * The unit normal out of the palm (protocol joints, Unity's left-handed frame), from the wrist and the
+ * index and little knuckles; null for a degenerate hand. The mirror image of a right hand is a left
+ * one, so the cross product's order depends on the hand.
+ */
+export function palmNormal(joints, handedness = 'right') {
+  const w = joints[WRIST];
+  const [a, b] = [sub(joints[LITTLE_PROXIMAL], w), sub(joints[INDEX_PROXIMAL], w)];
+  const n = handedness === 'left' ? cross(b, a) : cross(a, b);
+  const len = Math.hypot(...n);
+  return len > 1e-9 ? n.map((x) => x / len) : null;
+}
+
+/** The palm faces the headset (the Quest's system-gesture pose): within 60 deg of the head. */
+export function palmFacesHead(joints, handedness, head) {
+  const n = palmNormal(joints, handedness);
+  if (!n || !head) return false;
+  const d = sub(head, joints[PALM]);
+  const len = Math.hypot(...d);
+  return len > 1e-9 && (n[0] * d[0] + n[1] * d[1] + n[2] * d[2]) / len > FACING;
+}
+
+/** The palm faces the floor (the pose of a pinch on the table, or of collect's trial gestures). */
+export function palmDown(joints, handedness) {
+  const n = palmNormal(joints, handedness);
+  return Boolean(n) && -n[1] >= DOWN;
 }
 
 /** Pinch and grab of one hand, with hysteresis. */
@@ -75,7 +113,7 @@ export class Grip {
 
 export class Interaction {
   /** interfaceName: welcome.interface (null or 'headset'/'dwell'/'follow': grasp; 'ui': poke-select). */
-  constructor({ interfaceName = null, collect = false } = {}) {
+  constructor({ interfaceName = null, collect = false, handedness = 'right' } = {}) {
     this.interfaceName = interfaceName;
     this.collect = collect;
     this.grip = new Grip();
@@ -88,6 +126,12 @@ export class Interaction {
     this.selected = { object: null, slot: null };
     this.uiHeld = null; // ui: the object executed (grasped by the robot) until its slot is executed
     this.executeButton = null; // ui: {position, radius} in the world (set by the XR view)
+    this.handedness = handedness === 'left' ? 'left' : 'right'; // the operating hand; the other is the other
+    this.systemPinches = 0; // palm-facing pinches left to the Quest (counted for the HUD and the tests)
+  }
+
+  get otherHandedness() {
+    return this.handedness === 'right' ? 'left' : 'right';
   }
 
   /** A `scene` message: objects and slots (a new scene drops whatever was carried). */
@@ -106,25 +150,28 @@ export class Interaction {
 
   /**
    * One frame: `hand` / `other` are the 26 protocol joints of the operating and the other hand (null
-   * when untracked), `cue` the last `cue` message (collect). Returns {events, selects, carried}: the
-   * `event` and `select` messages to send (without t) and the carried object's new position.
+   * when untracked), `cue` the last `cue` message (collect), `head` the head position (the same frame;
+   * a palm facing it is the system's gesture). Returns {events, selects, carried}: the `event` and
+   * `select` messages to send (without t) and the carried object's new position.
    */
-  step(hand, other = null, cue = null) {
+  step(hand, other = null, cue = null, head = null) {
     const events = [];
     const selects = [];
     if (this.interfaceName === 'ui') this._poke(hand, selects);
-    else this._grasp(hand, events);
-    if (this.collect && other) this._trial(other, cue, events);
+    else this._grasp(hand, events, head);
+    if (this.collect && other) this._trial(other, cue, events, head);
     else this.other.update(other);
     const carried = this.holding ? { id: this.holding.id, position: this.objects.get(this.holding.id).position } : null;
     return { events, selects, carried };
   }
 
-  _grasp(hand, events) {
+  _grasp(hand, events, head) {
     const edge = this.grip.update(hand);
     if (!hand) return; // tracking lost: hold on to whatever is held, send nothing
     const point = this.grip.closed || edge.opened ? this.grip.point(hand) : null;
-    if (edge.closed && !this.holding) {
+    const system = edge.pinched && !this.grip.grab && palmFacesHead(hand, this.handedness, head);
+    if (system) this.systemPinches += 1;
+    if (edge.closed && !this.holding && !system) {
       let best = null;
       for (const o of this.objects.values()) {
         const d = boxDistance(point, o);
@@ -178,12 +225,16 @@ export class Interaction {
     this.selected = { object: null, slot: null };
   }
 
-  _trial(other, cue, events) {
+  _trial(other, cue, events, head) {
     const edge = this.other.update(other);
     const state = cue?.state;
+    // only a palm-down pinch: a palm-facing one is the Quest's (the left hand's leaves the session)
+    const side = this.otherHandedness;
+    const pinched = edge.pinched && palmDown(other, side) && !palmFacesHead(other, side, head);
+    if (edge.pinched && !pinched) this.systemPinches += 1;
     if (edge.grabbed && state === 'confirm') events.push({ kind: 'trial_advance' });
-    else if (edge.pinched && state === 'idle') events.push({ kind: 'trial_start' });
-    else if (edge.pinched && (state === 'confirm' || state === 'recording')) events.push({ kind: 'trial_redo' });
+    else if (pinched && state === 'idle') events.push({ kind: 'trial_start' });
+    else if (pinched && (state === 'confirm' || state === 'recording')) events.push({ kind: 'trial_redo' });
   }
 }
 

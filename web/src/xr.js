@@ -14,7 +14,7 @@
 // fires `reset` (the user recentred, e.g. a long press of the Meta button: every pose moved with it).
 import { frameFromXR, MIDDLE_METACARPAL, MIDDLE_PROXIMAL, XR_JOINTS } from './xrframe.js';
 import { placementFromViewer, TablePlacer, TIP_RADIUS_M, toWorld, toWorldQuaternion } from './placement.js';
-import { Interaction, DwellProgress, Grip } from './interaction.js';
+import { Interaction, DwellProgress, Grip, palmDown } from './interaction.js';
 import { unityToXrPosition } from './frames.js';
 import { TextPanel, ExecuteButton, DwellBar } from './xrpanel.js';
 
@@ -132,7 +132,7 @@ export class XrMode {
 
   _welcome(m) {
     const collect = m.mode === 'collect';
-    this.interaction = new Interaction({ interfaceName: m.interface ?? null, collect });
+    this.interaction = new Interaction({ interfaceName: m.interface ?? null, collect, handedness: this.handedness });
     if (this.state.sceneMsg) this.interaction.setScene(this.state.sceneMsg);
     this.dwell = m.interface === 'dwell' && m.dwell ? new DwellProgress(m.dwell) : null;
     this.twin.world.remove(this.button.mesh);
@@ -210,7 +210,8 @@ export class XrMode {
     if (this.status.recent.length > 600) this.status.recent.shift();
     if (!msg.tracked) this.status.sent.untracked += 1;
     const other = hands.other ? frameFromXR(t, world(hands.other), worldViewer).joints : null;
-    const step = this.interaction.step(msg.tracked ? msg.joints : null, other, this.state.cue);
+    const step = this.interaction.step(msg.tracked ? msg.joints : null, other, this.state.cue, msg.head.position);
+    this.status.systemPinches = this.interaction.systemPinches;
     for (const e of step.events) this._send({ type: 'event', t, ...e }, this.status.sent.events);
     for (const s of step.selects) this._send({ type: 'select', t, ...s }, this.status.sent.selects);
     if (step.carried) this.twin.moveObject(step.carried.id, step.carried.position);
@@ -246,8 +247,10 @@ export class XrMode {
     let pinch = null;
     for (const [side, raw] of [[this.handedness, hands.hand], [this.handedness === 'right' ? 'left' : 'right', hands.other]]) {
       const grip = this.placeGrips[side];
-      grip.update(raw && raw[4] && raw[9] ? frameFromXR(t, raw, viewer).joints : null);
-      if (!pinch && grip.pinch && raw?.[4] && raw?.[9]) pinch = { raw, radius: hands.radius?.[side] };
+      const joints = raw && raw[4] && raw[9] ? frameFromXR(t, raw, viewer).joints : null;
+      grip.update(joints);
+      // palm down, on the table: a pinch with the palm up or facing the headset is the system's
+      if (!pinch && grip.pinch && joints && palmDown(joints, side)) pinch = { raw, radius: hands.radius?.[side] };
     }
     const point = pinch ? [0, 1, 2].map((k) => (pinch.raw[4][k] + pinch.raw[9][k]) / 2) : null; // thumb and index tips
     const step = this.placer.step({ t, pinch: Boolean(pinch), point, radius: pinch?.radius ?? TIP_RADIUS_M, viewer });

@@ -2,7 +2,7 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { placementFromCorners, placementFromViewer, toWorld, toXr, toWorldQuaternion, viewerYaw, NEAR_EDGE_Z, EYES } from '../src/placement.js';
-import { Interaction, DwellProgress, Grip, boxDistance } from '../src/interaction.js';
+import { Interaction, DwellProgress, Grip, boxDistance, palmNormal, palmDown, palmFacesHead } from '../src/interaction.js';
 import { rotateVector } from '../src/frames.js';
 
 const close = (a, b, eps = 1e-9) => a.forEach((x, i) => assert.ok(Math.abs(x - b[i]) <= eps, `${a} vs ${b}`));
@@ -29,10 +29,17 @@ test('placement from the viewer puts the eyes where the protocol expects them', 
   assert.ok(Math.abs(viewerYaw(down)) < 1e-9);
 });
 
-// A hand in protocol joints: palm at `palm`, fingers open or closed, thumb/index pinched or apart.
-function hand(palm, { pinch = false, grab = false } = {}) {
+// A hand in protocol joints: palm at `palm`, fingers open or closed, thumb/index pinched or apart; palm
+// down (fingers along +z) unless `up` (turned over about z: the palm faces up, toward a head above it);
+// `side` 'left' mirrors it in x.
+function hand(palm, { pinch = false, grab = false, up = false, side = 'right' } = {}) {
   const j = Array.from({ length: 26 }, () => palm.slice());
-  const at = (d) => [palm[0] + d[0], palm[1] + d[1], palm[2] + d[2]];
+  const sx = side === 'left' ? -1 : 1;
+  const sy = up ? -1 : 1;
+  const at = (d) => [palm[0] + sx * sy * d[0], palm[1] + sy * d[1], palm[2] + d[2]];
+  j[1] = at([0, 0, -0.04]); // wrist
+  j[7] = at([-0.02, 0, 0.05]); // index proximal (thumb side)
+  j[22] = at([0.03, 0, 0.045]); // little proximal
   for (const tip of [15, 20, 25]) j[tip] = at(grab ? [0, -0.03, 0.03] : [0, 0, 0.1]);
   j[10] = at(grab ? [0, -0.03, 0.03] : pinch ? [0.0, 0, 0.08] : [0.0, 0, 0.1]);
   j[5] = at(pinch ? [0.01, 0, 0.08] : grab ? [0.02, -0.02, 0.03] : [0.06, 0, 0.06]);
@@ -96,7 +103,7 @@ test('a pinch in the air grasps nothing', () => {
 test('collect: the other hand pinches trial_start, then redo; grabs advance', () => {
   const it = new Interaction({ collect: true });
   it.setScene(SCENE);
-  const other = (o) => it.step(null, hand([0.5, 0.3, 0], o), cue).events;
+  const other = (o) => it.step(null, hand([0.5, 0.3, 0], { side: 'left', ...o }), cue).events;
   let cue = { state: 'idle' };
   other({});
   assert.deepEqual(other({ pinch: true }), [{ kind: 'trial_start' }]);
@@ -105,6 +112,36 @@ test('collect: the other hand pinches trial_start, then redo; grabs advance', ()
   assert.deepEqual(other({ grab: true }), [{ kind: 'trial_advance' }]);
   other({});
   assert.deepEqual(other({ pinch: true }), [{ kind: 'trial_redo' }]);
+});
+
+test('palm normal: down for the palm-down hands of either side, up when turned over', () => {
+  for (const side of ['right', 'left']) {
+    close(palmNormal(hand([0, 0.3, 0], { side }), side), [0, -1, 0], 1e-12);
+    close(palmNormal(hand([0, 0.3, 0], { side, up: true }), side), [0, 1, 0], 1e-12);
+    assert.ok(palmDown(hand([0, 0.3, 0], { side }), side));
+    assert.ok(!palmDown(hand([0, 0.3, 0], { side, up: true }), side));
+  }
+  const head = [0, 0.8, 0];
+  assert.ok(palmFacesHead(hand([0, 0.3, 0], { up: true }), 'right', head));
+  assert.ok(!palmFacesHead(hand([0, 0.3, 0]), 'right', head));
+});
+
+test('a pinch with the palm facing the headset is the Quest\'s: it neither starts a trial nor grasps', () => {
+  const head = [0.5, 0.8, 0];
+  const it = new Interaction({ collect: true });
+  it.setScene(SCENE);
+  const cue = { state: 'idle' };
+  const other = (o) => it.step(null, hand([0.5, 0.3, 0], { side: 'left', ...o }), cue, head).events;
+  other({ up: true });
+  assert.deepEqual(other({ up: true, pinch: true }), []); // the system gesture (leave the session)
+  other({});
+  assert.deepEqual(other({ pinch: true }), [{ kind: 'trial_start' }]); // palm down: ours
+  const grasping = new Interaction();
+  grasping.setScene(SCENE);
+  const at = [0.0, 0.04, -0.08]; // the pinch point (10 cm ahead of the palm's fingers) on the red box
+  grasping.step(hand(at, { up: true }), null, null, [0, 0.6, 0]);
+  assert.deepEqual(grasping.step(hand(at, { up: true, pinch: true }), null, null, [0, 0.6, 0]).events, []);
+  assert.equal(grasping.systemPinches, 1);
 });
 
 test('ui: touching an object selects it, the execute button executes, then a slot', () => {
