@@ -6,6 +6,13 @@ export const PROTOCOL = '1.4';
 const TYPES = ['welcome', 'scene', 'intent', 'controller', 'robot', 'cue', 'error'];
 // Fatal errors that a retry cannot fix: stop reconnecting and show them.
 const FINAL = new Set(['unsupported_version', 'auth_failed']);
+// `controller_busy` is final for a client that never had a session (a second headset: it would retry
+// forever); one that had a session retries this long, since after a Wi-Fi drop the server may hold its
+// old, dead connection until the keepalive (websockets: 20 s ping, 20 s timeout) ends it.
+export const BUSY_GRACE_MS = 45000;
+// A frame is not written while this much is still queued in the socket (a stalled link): the robot
+// would act on a burst of stale hands later. Events and selects are always written, in order.
+export const MAX_BUFFERED_BYTES = 16384; // about ten frames
 
 /**
  * Settings from the URL fragment: #token=...&ws=ws://host:port/ (ws: only for development),
@@ -38,6 +45,10 @@ export class AheadClient extends Emitter {
     this.stopped = false;
     this.connections = 0;
     this.lastError = null;
+    this.sessions = 0; // welcomes received (this page's life)
+    this.busySince = null; // the first controller_busy since the last session
+    this.finalReason = null; // why it stopped reconnecting, for the operator
+    this.droppedFrames = 0; // frames not written behind a stalled socket
     this._timer = null;
   }
 
@@ -83,11 +94,18 @@ export class AheadClient extends Emitter {
       }
       if (msg.type === 'welcome') {
         this.delay = this.minDelay; // a session: back-off starts over
+        this.sessions += 1;
+        this.busySince = null;
         this._setState('session');
       }
       if (msg.type === 'error') {
         this.lastError = msg;
-        if (msg.fatal && FINAL.has(msg.code)) this.stopped = true;
+        if (msg.fatal && FINAL.has(msg.code)) this._stop(msg.message);
+        if (msg.code === 'controller_busy') {
+          this.busySince ??= Date.now();
+          if (this.sessions === 0) this._stop(`${msg.message}. This page stopped trying: close the other client, then reload.`);
+          else if (Date.now() - this.busySince > BUSY_GRACE_MS) this._stop(`${msg.message}. Still busy after ${BUSY_GRACE_MS / 1000} s: close the other client, then reload.`);
+        }
       }
       if (TYPES.includes(msg.type)) this._emit(msg.type, msg);
       else this._emit('other', msg);
@@ -108,9 +126,19 @@ export class AheadClient extends Emitter {
     this._timer = setTimeout(() => this.connect(), wait);
   }
 
-  /** Send a client message while in a session; false (nothing sent) otherwise. */
+  _stop(reason) {
+    this.stopped = true;
+    this.finalReason = reason;
+  }
+
+  /** Send a client message while in a session; false (nothing sent) otherwise, and for a frame
+   *  behind a stalled socket (counted in droppedFrames; the newest hand goes out once it drains). */
   send(msg) {
     if (this.state !== 'session' || !this.ws || this.ws.readyState !== WebSocket.OPEN) return false;
+    if (msg.type === 'frame' && this.ws.bufferedAmount > MAX_BUFFERED_BYTES) {
+      this.droppedFrames += 1;
+      return false;
+    }
     this.ws.send(JSON.stringify(msg));
     return true;
   }

@@ -16,9 +16,12 @@ import { frameFromXR, MIDDLE_METACARPAL, MIDDLE_PROXIMAL, XR_JOINTS } from './xr
 import { placementFromViewer, TablePlacer, TIP_RADIUS_M, toWorld, toWorldQuaternion } from './placement.js';
 import { Interaction, DwellProgress, Grip, palmDown } from './interaction.js';
 import { unityToXrPosition } from './frames.js';
+import { MAX_BUFFERED_BYTES } from './protocol.js';
 import { TextPanel, ExecuteButton, DwellBar } from './xrpanel.js';
 
 export const PLACE_HOLD_S = 0.5;
+export const TARGET_HZ = 90;
+const NO_HANDS_S = 2; // no tracked hand this long: say why (hand tracking off, or controllers in hand)
 const INDEX_TIP_XR = 9; // WebXR index-finger-tip
 const PANEL_AT = [0, 0.42, 0.55]; // Unity: above the far side of the table, facing the operator
 const BUTTON_AT = [0.32, 0.02, -0.4]; // Unity: the ui interface's execute button, near right corner
@@ -59,6 +62,7 @@ export class XrMode {
     this.dwellBar = new DwellBar();
     this.replaceButton = new ExecuteButton(0.025, { color: 0xffb000, emissive: 0x3a2800, kind: 'replaceButton' });
     this.replaceSince = null;
+    this.handsSeen = null; // when a hand was last tracked (the no-hands message)
     this.interaction = new Interaction();
     this.dwell = null;
     this.placeGrips = { left: new Grip(), right: new Grip() };
@@ -66,7 +70,7 @@ export class XrMode {
     this.last = null; // the previous frame's 26 protocol joints (held through tracking loss)
     this.lastT = -1;
     // what the tests and the HUD read (window.ahead.xr)
-    this.status = { active: false, mode: null, placed: false, placements: 0, placementLog: [], placing: 'first', recentred: 0, xrFrames: 0, sent: { frames: 0, untracked: 0, events: [], selects: [] }, lastFrame: null, lastJointsXr: null, recent: [], hands: 0 };
+    this.status = { active: false, mode: null, placed: false, placements: 0, placementLog: [], placing: 'first', recentred: 0, xrFrames: 0, sent: { frames: 0, dropped: 0, untracked: 0, events: [], selects: [] }, lastFrame: null, lastJointsXr: null, recent: [], hands: 0 };
   }
 
   /** Enter the immersive session (call from a user gesture on a headset). */
@@ -97,6 +101,11 @@ export class XrMode {
     world.add(this.panel.mesh, this.dwellBar.group, this.replaceButton.mesh);
     this.panel.mesh.position.set(...unityToXrPosition(PANEL_AT));
     this.replaceButton.mesh.position.set(...unityToXrPosition(REPLACE_AT));
+    // A Quest starts at 72 Hz; 90 is offered and halves the hand's age at the model (where refused, 72).
+    const rates = session.supportedFrameRates ? Array.from(session.supportedFrameRates) : [];
+    if (session.updateTargetFrameRate && rates.includes(TARGET_HZ)) {
+      await session.updateTargetFrameRate(TARGET_HZ).catch((err) => this.state.errors.push({ code: 'frame_rate', message: String(err) }));
+    }
     const rate = Number.isFinite(session.frameRate) && session.frameRate > 0 ? session.frameRate : 72;
     this.client = this.connect('controller', { trackingHz: Math.min(120, Math.max(30, rate)), handedness: this.handedness });
     this.client.on('welcome', (m) => this._welcome(m));
@@ -182,7 +191,9 @@ export class XrMode {
     this.status.hands = hands.count;
     this.status.lastJointsXr = hands.hand;
     this.status.viewer = viewer;
-    const t = time / 1000;
+    // the poses are predicted for the display time: that is the time they describe
+    const t = (Number.isFinite(frame.predictedDisplayTime) ? frame.predictedDisplayTime : time) / 1000;
+    this._noHands(t, hands);
     if (!this.placement) {
       this._place(t, viewer, hands);
       return;
@@ -202,8 +213,8 @@ export class XrMode {
       return;
     }
     this.lastT = t;
-    this.client.send(msg);
-    this.status.sent.frames += 1;
+    if (this.client.send(msg)) this.status.sent.frames += 1;
+    this.status.sent.dropped = this.client.droppedFrames; // behind a stalled link (protocol.js)
     // the raw XR middle metacarpal and proximal of the last frames sent: the tests recompute the palm
     const raw = hands.hand;
     this.status.recent.push({ t, placement: this.status.placements, metacarpal: raw?.[MIDDLE_METACARPAL] ?? null, proximal: raw?.[MIDDLE_PROXIMAL] ?? null });
@@ -221,6 +232,21 @@ export class XrMode {
       this.dwellBar.show(this.interaction.phase === 'object' ? at : null, d.progress);
     }
     this._show();
+  }
+
+  /** Why no hand is tracked, once it has lasted NO_HANDS_S: controllers in use, or hand tracking off. */
+  _noHands(t, hands) {
+    if (hands.hand || hands.other) {
+      this.handsSeen = t;
+      this.status.noHands = null;
+      return;
+    }
+    this.handsSeen ??= t;
+    if (t - this.handsSeen < NO_HANDS_S) return;
+    const controllers = Array.from(this.session.inputSources).filter((s) => !s.hand && s.gripSpace).length;
+    this.status.noHands = controllers
+      ? 'controllers in use: put them down and show your hands (AHEAD reads hands, not controllers)'
+      : 'no hands: turn on hand tracking (Settings > Movement tracking > Hand and body tracking)';
   }
 
   /** An index fingertip (either hand, twin world frame) held on the re-place button REPLACE_HOLD_S. */
@@ -271,7 +297,8 @@ export class XrMode {
     if (this.placer.reason) lines.push([`Again: ${this.placer.reason}.`, '#ffb000']);
     if (this.placer.error) lines.push([this.placer.error, '#f87171']);
     lines.push([step.message]);
-    lines.push([hands.hand || hands.other ? (step.holding ? 'Hold...' : 'Hand tracked.') : 'Show your hand to the headset.', hands.hand || hands.other ? '#4ade80' : '#f87171']);
+    const seen = hands.hand || hands.other;
+    lines.push([seen ? (step.holding ? 'Hold...' : 'Hand tracked.') : this.status.noHands ?? 'Show your hand to the headset.', seen ? '#4ade80' : '#f87171']);
     this.panel.show(lines);
   }
 
@@ -279,11 +306,14 @@ export class XrMode {
     const s = this.state;
     const lines = [];
     const conn = this.client?.state ?? 'idle';
+    if (this.client?.finalReason) lines.push([this.client.finalReason.slice(0, 90), '#f87171']);
+    if (this.client?.ws && this.client.ws.bufferedAmount > MAX_BUFFERED_BYTES) lines.push(['the link is stalled: frames are dropped, the robot holds', '#f87171']);
     lines.push([conn === 'session' ? `AHEAD: connected (${s.welcome?.interface ?? 'no robot'})` : `AHEAD: ${conn}`, conn === 'session' ? '#4ade80' : '#f87171']);
     if (s.cue) lines.push([`${s.cue.state}: ${s.cue.message}`, { idle: '#f87171', recording: '#4ade80', confirm: '#ffb000' }[s.cue.state]]);
     const c = s.controller[s.controller.length - 1];
     if (c) lines.push([`robot: ${c.phase} ${c.state}${c.target_id ? ` ${c.target_id}` : ''}`]);
-    if (this.last && this.status.lastFrame && !this.status.lastFrame.tracked) lines.push(['hand not tracked: the robot holds', '#f87171']);
+    if (this.status.noHands) lines.push([this.status.noHands, '#f87171']);
+    else if (this.last && this.status.lastFrame && !this.status.lastFrame.tracked) lines.push(['hand not tracked: the robot holds', '#f87171']);
     if (this.interaction.interfaceName === 'ui') {
       const sel = this.interaction.selected;
       lines.push([`touch ${this.interaction.uiHeld ? 'a slot' : 'an object'}, then the blue button` + (sel.object || sel.slot ? ` (selected ${sel.object || sel.slot})` : '')]);

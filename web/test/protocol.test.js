@@ -1,7 +1,7 @@
 // node --test web/test/  (pure functions; no browser, no three.js)
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { AheadClient, PROTOCOL, fragmentParams } from '../src/protocol.js';
+import { AheadClient, PROTOCOL, fragmentParams, MAX_BUFFERED_BYTES, BUSY_GRACE_MS } from '../src/protocol.js';
 
 test('the fragment names the operator, the token and the socket', () => {
   const p = fragmentParams('#token=abc&operator=alice&ws=ws://127.0.0.1:8765/');
@@ -20,4 +20,91 @@ test('a controller names its operator in hello; an observer never does', () => {
   assert.ok(!('operator' in unnamed));
   const observer = new AheadClient({ url: 'ws://x/', role: 'observer', operator: 'alice' }).hello();
   assert.ok(!('operator' in observer) && !('handedness' in observer));
+});
+
+// The browser's WebSocket as far as the client uses it: open, message, close, send, bufferedAmount.
+class FakeSocket {
+  static OPEN = 1;
+  static made = [];
+  constructor(url) {
+    this.url = url;
+    this.readyState = 0;
+    this.bufferedAmount = 0;
+    this.sent = [];
+    FakeSocket.made.push(this);
+  }
+  send(text) {
+    this.sent.push(JSON.parse(text));
+    this.bufferedAmount += text.length; // drains only when the test says the link moved
+  }
+  open() {
+    this.readyState = 1;
+    this.onopen();
+  }
+  receive(msg) {
+    this.onmessage({ data: JSON.stringify(msg) });
+  }
+  close() {
+    this.readyState = 3;
+    this.onclose();
+  }
+}
+
+function client(role = 'controller') {
+  globalThis.WebSocket = FakeSocket;
+  FakeSocket.made = [];
+  const c = new AheadClient({ url: 'ws://x/', role, minDelay: 1, maxDelay: 2 });
+  c.connect();
+  const ws = FakeSocket.made[0];
+  ws.open();
+  ws.receive({ type: 'welcome', role });
+  return { c, ws };
+}
+
+const frame = (t) => ({ type: 'frame', t, joints: Array.from({ length: 26 }, () => [0.1234567, 0.2345678, 0.3456789]), tracked: true });
+
+test('behind a stalled socket frames are dropped, events and selects still go out in order', () => {
+  const { c, ws } = client();
+  let t = 0;
+  while (ws.bufferedAmount <= MAX_BUFFERED_BYTES) assert.equal(c.send(frame((t += 0.011))), true);
+  const written = ws.sent.length;
+  assert.equal(c.send(frame((t += 0.011))), false); // stalled: the frame is not queued behind the rest
+  assert.equal(c.send({ type: 'event', t, kind: 'grasp', object_id: 'red_box' }), true);
+  assert.equal(c.send({ type: 'select', t, target: 'object', id: 'red_box', action: 'select' }), true);
+  assert.equal(c.send(frame((t += 0.011))), false);
+  assert.equal(c.droppedFrames, 2);
+  assert.deepEqual(ws.sent.slice(written).map((m) => m.type), ['event', 'select']);
+  ws.bufferedAmount = 0; // the link drains: the newest hand goes out
+  assert.equal(c.send(frame((t += 0.011))), true);
+  assert.equal(ws.sent[ws.sent.length - 1].type, 'frame');
+});
+
+test('controller_busy is final for a second headset, and retried for a while after a reconnect', async () => {
+  const busy = { type: 'error', code: 'controller_busy', message: 'another client controls this robot', fatal: true };
+  globalThis.WebSocket = FakeSocket;
+  FakeSocket.made = [];
+  const second = new AheadClient({ url: 'ws://x/', role: 'controller', minDelay: 1, maxDelay: 2 });
+  second.connect();
+  FakeSocket.made[0].open();
+  FakeSocket.made[0].receive(busy);
+  FakeSocket.made[0].close();
+  assert.equal(second.state, 'stopped'); // never a session: another headset holds the robot
+  assert.match(second.finalReason, /close the other client/);
+
+  const { c, ws } = client(); // had a session: its own dead connection may still hold the robot
+  ws.close();
+  await new Promise((r) => setTimeout(r, 10));
+  const again = FakeSocket.made[FakeSocket.made.length - 1];
+  again.open();
+  again.receive(busy);
+  again.close();
+  assert.notEqual(c.state, 'stopped');
+  c.busySince = Date.now() - BUSY_GRACE_MS - 1; // ... until the grace is over
+  await new Promise((r) => setTimeout(r, 10));
+  const last = FakeSocket.made[FakeSocket.made.length - 1];
+  last.open();
+  last.receive(busy);
+  last.close();
+  assert.equal(c.state, 'stopped');
+  c.close();
 });
