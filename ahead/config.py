@@ -54,6 +54,11 @@ class ServerConfig(_Strict):
     max_message_bytes: int = Field(default=64 * 1024, ge=1024, description="larger messages are refused")
     max_rate_hz: float = Field(default=400.0, gt=0, description="sustained messages/s per connection")
     max_observers: int = Field(default=4, ge=0)
+    operator_hz: float = Field(
+        default=30.0,
+        ge=0,
+        description="observers get the operator's head and hand (`operator` messages) this often; 0: never",
+    )
     hello_timeout_s: float = Field(
         default=10.0, gt=0, description="a connection without an accepted hello by then is closed"
     )

@@ -6,6 +6,7 @@ server:
   # max_pending: 64           # connections without an accepted hello, in all: more get HTTP 503
   # max_pending_per_address: 16  # ... and from one address
   # max_clock_jump_s: 5       # a frame's t further ahead of the previous frame is refused (timestamp_jump)
+  # operator_hz: 30           # observers get the operator's head and hand this often (0: never)
 window:
   frames: 30             # T (paper III-A.1)
   seconds: 0.5

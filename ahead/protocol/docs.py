@@ -28,6 +28,7 @@ from ahead.protocol.messages import (
     Gripper,
     Hello,
     Intent,
+    OperatorMsg,
     Pose,
     RobotMsg,
     SceneMsg,
@@ -266,7 +267,8 @@ AHEAD server. The JSON Schema of every message is in [protocol.schema.json](prot
 
 `hello.protocol` is `"MAJOR.MINOR"`. The server speaks `{PROTOCOL_VERSION}`. A different major version is
 refused with a fatal `unsupported_version` error. A newer minor version of the same major is accepted;
-minor versions only add optional fields, and the server's `welcome.protocol` tells which it speaks.
+minor versions only add optional fields and new server messages (1.5: `operator`, to observers only), and
+the server's `welcome.protocol` tells which it speaks. A client ignores a message type it does not know.
 
 ## Units and frames
 
@@ -329,6 +331,7 @@ target the robot goes to, `execute` on the selected object grasps it (as a `gras
 {_section(ControllerMsg, ex, "Controller")}
 {_section(RobotMsg, ex, "Robot")}
 {_section(Gripper, ex)}
+{_section(OperatorMsg, ex, "Operator")}
 {_section(Error, ex)}
 ## Data collection (`ahead collect`)
 

@@ -23,9 +23,10 @@ from ahead.core.adapt import OPERATOR_NAME
 # 1.3 added welcome.interface and welcome.dwell (a headset app shows the UI buttons or dwell progress)
 # and scene.objects[].tracked (perception).
 # 1.4 added hello.operator (the intent model adapts to each operator, issue 22).
-PROTOCOL_VERSION = "1.4"
+# 1.5 added the `operator` message (the operator's head and hand, to observers only, issue 23).
+PROTOCOL_VERSION = "1.5"
 PROTOCOL_MAJOR = 1
-PROTOCOL_MINOR = 4
+PROTOCOL_MINOR = 5
 
 # Bounds that no real headset produces: a value outside them is a bug on the client, not motion.
 MAX_ABS_POSITION_M = 10.0
@@ -320,6 +321,18 @@ class RobotMsg(_Message):
     holding_id: str | None = Field(default=None, description="the object in the gripper (since 1.2)")
 
 
+class OperatorMsg(_Message):
+    """The operator's head and hand, for observers' twins only (since 1.5): the controller's accepted
+    frames as it sent them (its hand, left or right), at most `server.operator_hz` of them a second."""
+
+    type: Literal["operator"] = "operator"
+    t: Timestamp
+    joints: list[Vec3] = Field(min_length=26, max_length=26, description="the frame's 26 joints, as sent")
+    tracked: bool = Field(description="the frame's `tracked`")
+    head: Pose = Field(description="the frame's head pose")
+    handedness: Literal["left", "right"] = Field(description="the controller's `hello.handedness`")
+
+
 class Error(_Message):
     """A refused message. Unless ``fatal``, the message is dropped and the connection stays open."""
 
@@ -332,5 +345,6 @@ class Error(_Message):
 
 
 ServerMessage = Annotated[
-    Welcome | SceneMsg | Cue | Intent | ControllerMsg | RobotMsg | Error, Field(discriminator="type")
+    Welcome | SceneMsg | Cue | Intent | ControllerMsg | RobotMsg | OperatorMsg | Error,
+    Field(discriminator="type"),
 ]

@@ -39,7 +39,9 @@ from ahead.protocol.messages import (
     Cue,
     DwellSpec,
     Error,
+    Frame,
     Hello,
+    OperatorMsg,
     SceneMsg,
     Welcome,
     WindowSpec,
@@ -111,7 +113,15 @@ class Service:
         self._stalled = False
         # Frame-to-output latencies (ns) of the most recent intents, for benchmarks and `inspect`.
         self.latencies_ns = Recent(100_000)
-        self.counters = {"frames": 0, "intents": 0, "errors_sent": 0, "sessions": 0, "failed_sessions": 0}
+        self.counters = {
+            "frames": 0,
+            "intents": 0,
+            "errors_sent": 0,
+            "sessions": 0,
+            "failed_sessions": 0,
+            "operator_sent": 0,
+        }
+        self._operator_t: float | None = None  # headset time of the last `operator` message
 
     def _perception(self) -> Perception:
         """ArUco tracking of the objects: the camera plugin and its files, checked before anything runs."""
@@ -250,6 +260,27 @@ class Service:
         self.counters["frames"] += 1
         self._last_frame, self._stalled = (time.monotonic(), item.frame.t), False
         await self.pipeline.frame(item)
+        self._share_operator(item.frame)
+
+    def _share_operator(self, frame: Frame) -> None:
+        """The operator's head and hand to the observers' twins, at most ``server.operator_hz`` (headset
+        time), after the frame's own outputs: never before the controller's intent, never to it."""
+        hz = self.config.server.operator_hz
+        session = self.controller
+        if not self.observers or hz <= 0 or session is None:
+            return
+        if self._operator_t is not None and 0.0 <= frame.t - self._operator_t < 1.0 / hz - 1e-9:
+            return
+        self._operator_t = frame.t
+        msg = OperatorMsg(
+            t=frame.t,
+            joints=frame.joints,
+            tracked=frame.tracked,
+            head=frame.head,
+            handedness=session.hello.handedness,
+        )
+        self.counters["operator_sent"] += 1
+        self.broadcast_observers(msg.model_dump_json())
 
     async def event(self, item: EventIn) -> None:
         await self.pipeline.event(item)
@@ -308,6 +339,7 @@ class Service:
             )
         session = Session(session_id, hello, connection, recorder)
         self.controller = self._sink_session = session
+        self._operator_t = None  # a new headset, a new clock
         self._sessions[session_id] = session
         self.counters["sessions"] += 1
         # the token is a secret: a recording is shared, replayed and served by `ahead view`

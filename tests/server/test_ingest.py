@@ -8,6 +8,7 @@ import math
 from pathlib import Path
 from typing import Any
 
+import numpy as np
 import pytest
 from websockets.asyncio.client import connect
 from websockets.exceptions import ConnectionClosed
@@ -54,7 +55,7 @@ async def test_handshake_sends_welcome_then_scene(running_service: Any) -> None:
         scene = json.loads(await ws.recv())
         await ws.close()
     assert welcome["type"] == "welcome"
-    assert welcome["protocol"] == "1.4"  # a 1.0 client is served by a 1.4 server
+    assert welcome["protocol"] == "1.5"  # a 1.0 client is served by a 1.5 server
     assert welcome["mode"] == "serve"
     assert welcome["role"] == "controller"
     assert welcome["window"] == {"frames": 30, "seconds": 0.5}
@@ -193,7 +194,7 @@ async def test_unknown_major_version_is_refused(running_service: Any) -> None:
         ws = await open_raw(service.url, protocol="2.0")
         error = await next_of(ws, "error")
         assert error["code"] == "unsupported_version" and error["fatal"] is True
-        assert "1.4" in error["message"]
+        assert "1.5" in error["message"]
         with pytest.raises(ConnectionClosed) as closed:
             await ws.recv()
     assert closed.value.rcvd is not None and closed.value.rcvd.code == 1008
@@ -204,7 +205,7 @@ async def test_newer_minor_version_is_accepted(running_service: Any) -> None:
         ws = await open_raw(service.url, protocol="1.7")
         welcome = await next_of(ws, "welcome")
         await ws.close()
-    assert welcome["protocol"] == "1.4"
+    assert welcome["protocol"] == "1.5"
 
 
 async def test_rate_limit_drops_the_excess_and_keeps_the_connection(running_service: Any) -> None:
@@ -291,3 +292,43 @@ async def test_left_handed_session_is_served(running_service: Any, trial_message
             await until(lambda: service.controller is None, "the server to free the controller slot")
     assert got["left"] == got["right"]
     assert sum(ready for ready, _ in got["left"]) > 80
+
+
+async def test_observers_see_the_operator_decimated_and_the_controller_never_does(
+    running_service: Any,
+) -> None:
+    """Protocol 1.5: the observers' twins get the operator's head and hand (`operator`), at most
+    `server.operator_hz` per second of headset time, each the very frame the controller sent."""
+    async with running_service() as service:
+        observer = await open_raw(service.url, role="observer")
+        await next_of(observer, "welcome")
+        controller = await open_raw(service.url, handedness="left")
+        await next_of(controller, "scene")
+        sent = {}
+        for i in range(91):  # 1 s of headset time at 90 Hz, sent as fast as the socket takes it
+            t = 10.0 + i / 90
+            msg = frame_json(t, joints=[[0.1 + 0.01 * i, 0.1, -0.4 + 0.001 * k] for k in range(26)])
+            sent[t] = msg
+            await controller.send(json.dumps(msg))
+        await until(lambda: service.counters["frames"] >= 91, "the 91 frames served")
+        got: list[dict[str, Any]] = []
+        async with asyncio.timeout(5.0):
+            while len(got) < service.counters["operator_sent"]:
+                msg = json.loads(await observer.recv())
+                if msg["type"] == "operator":
+                    got.append(msg)
+        to_controller: list[str] = []
+        with pytest.raises(TimeoutError):
+            async with asyncio.timeout(0.3):
+                while True:
+                    to_controller.append(json.loads(await controller.recv())["type"])
+        await controller.close()
+        await observer.close()
+    assert "operator" not in to_controller
+    assert 30 <= len(got) <= 31  # 30 Hz over 1 s of frames (the first one included)
+    for m in got:
+        frame = sent[m["t"]]
+        assert m["joints"] == frame["joints"] and m["head"] == frame["head"]
+        assert m["handedness"] == "left" and m["tracked"] is True
+    gaps = np.diff([m["t"] for m in got])
+    assert gaps.min() >= 1 / 30 - 1e-9 and gaps.max() < 1 / 30 + 1 / 90 + 1e-9

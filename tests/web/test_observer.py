@@ -78,7 +78,7 @@ async def test_the_observer_page_shows_the_live_twin(running_service: Any, scene
             assert graph["objects"] == len(scene.objects), graph
             assert graph["slots"] == len(scene.slots), graph
             welcome = await page.evaluate("window.ahead.welcome")
-            assert welcome["role"] == "observer" and welcome["protocol"] == "1.4", welcome
+            assert welcome["role"] == "observer" and welcome["protocol"] == "1.5", welcome
 
             # a controller performs one pick-and-place; the observer receives what it receives
             async with HeadsetClient(service.url) as headset:
@@ -97,9 +97,14 @@ async def test_the_observer_page_shows_the_live_twin(running_service: Any, scene
                 )
             state = await page.evaluate(
                 "() => { const a = window.ahead; return {robot: a.robot, intents: a.intents,"
-                " controller: a.controller, graph: a.sceneGraph(), errors: a.errors}; }"
+                " controller: a.controller, graph: a.sceneGraph(), errors: a.errors, operator: a.operator}; }"
             )
             robot, graph = state["robot"], state["graph"]
+            # the twin draws the operator (protocol 1.5 `operator`: ~30 Hz of the controller's frames)
+            assert graph["handVisible"] and graph["headVisible"], graph
+            frames = [m for m in messages if getattr(m, "type", None) == "frame"]
+            span = frames[-1].t - frames[0].t
+            assert state["operator"]["count"] >= 20 * span, (state["operator"], span)
             assert not state["errors"], state["errors"]
             assert graph["armLinks"] == 6 and graph["armVisible"], graph
             assert robot["updates"] > 30, robot

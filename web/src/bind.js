@@ -78,7 +78,12 @@ export function bind(source, state, twin, ui = {}) {
     r.baseMin = r.baseMin ? r.baseMin.map((v, k) => Math.min(v, r.basePosition[k])) : [...r.basePosition];
     r.baseMax = r.baseMax ? r.baseMax.map((v, k) => Math.max(v, r.basePosition[k])) : [...r.basePosition];
   });
-  source.on('frame', (m) => twin.setHand(m));
+  source.on('frame', (m) => twin.setOperator(m)); // a replay's frames
+  // a live observer: the operator's head and hand, decimated by the service (protocol 1.5)
+  source.on('operator', (m) => {
+    state.operator = { t: m.t, tracked: m.tracked, handedness: m.handedness, count: (state.operator?.count ?? 0) + 1 };
+    twin.setOperator(m);
+  });
   source.on('cue', (m) => {
     state.cue = m;
     twin.setCue(m);

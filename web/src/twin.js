@@ -66,6 +66,15 @@ export class Twin {
     this._arm();
     this.hand = new HandView();
     this.world.add(this.hand.group);
+    // The operator's headset (observers and replays; never drawn in the operator's own XR view)
+    this.head = new THREE.Group();
+    const visor = new THREE.Mesh(new THREE.BoxGeometry(0.18, 0.1, 0.1), new THREE.MeshStandardMaterial({ color: 0xd8dde6, roughness: 0.5 }));
+    const lens = new THREE.Mesh(new THREE.BoxGeometry(0.16, 0.06, 0.01), new THREE.MeshStandardMaterial({ color: 0x1f2937 }));
+    lens.position.z = -0.051; // three.js forward is -z
+    this.head.add(visor, lens);
+    this.head.userData = { kind: 'operatorHead' };
+    this.head.visible = false;
+    this.world.add(this.head);
 
     this.intent = null;
     this.controllerMsg = null;
@@ -248,6 +257,16 @@ export class Twin {
     this.hand.update(frame);
   }
 
+  /** The operator as others see them: the hand and the headset from a protocol `frame` (a replay) or
+   *  an `operator` message (a live observer, protocol 1.5). */
+  setOperator(m) {
+    this.hand.update(m);
+    if (!m?.head) return;
+    this.head.position.set(...unityToXrPosition(m.head.position));
+    this.head.quaternion.set(...unityToXrQuaternion(m.head.rotation));
+    this.head.visible = true;
+  }
+
   /** Move an object (the one the operator carries) to a protocol-frame position. */
   moveObject(id, unityPosition) {
     const item = this.items.get(id);
@@ -309,6 +328,7 @@ export class Twin {
     });
     counts.armVisible = this.armBase.visible;
     counts.handVisible = this.hand.group.visible;
+    counts.headVisible = this.head.visible;
     counts.gripperWidth = this.gripperWidth;
     counts.basePosition = this.basePose ? [this.basePose[0][3], this.basePose[1][3], this.basePose[2][3]] : null;
     return counts;
