@@ -14,6 +14,7 @@ declares ``type: Literal["<name>"]`` and forbids unknown keys, so a typo fails a
 from __future__ import annotations
 
 from abc import ABC, abstractmethod
+from collections.abc import Mapping
 from typing import Any, ClassVar
 
 import numpy as np
@@ -21,6 +22,7 @@ import numpy.typing as npt
 from pydantic import BaseModel, ConfigDict
 
 from ahead.control.robot_scene import RobotScene
+from ahead.core.geometry import FloatArray
 from ahead.core.intent import Interaction, Phase, SessionView, Steering
 from ahead.core.scene import Scene
 from ahead.core.transform import Features
@@ -170,6 +172,11 @@ class RobotPlugin(ABC):
 
     def new_session(self) -> None:  # noqa: B027 - optional hook
         """A new headset connected: its clock starts afresh."""
+
+    def object_poses(self) -> Mapping[str, FloatArray]:
+        """Where the arm's world has each object now (box centres, robot base frame), for the observers'
+        twin; empty for an arm that cannot know (a real one: the camera's job)."""
+        return {}
 
 
 class CameraPlugin(ABC):

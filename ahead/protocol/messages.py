@@ -229,7 +229,10 @@ class SceneSlot(_Message):
 
 
 class SceneMsg(_Message):
-    """The objects (cuboids) and slots (spheres), sent after welcome and whenever they change."""
+    """The objects (cuboids) and slots (spheres), sent after welcome and whenever they change.
+    Observers of a service with a simulated arm (`--robot sim`) also get it up to 10 times a second
+    while the arm moves boxes, with the simulator's box positions (since 1.5); the controller's scene
+    is the operator's world and never follows the arm."""
 
     type: Literal["scene"] = "scene"
     objects: list[SceneObject] = Field(max_length=10)

@@ -11,11 +11,13 @@ import asyncio
 import contextlib
 import gc
 import logging
+import math
 import time
 import uuid
+from collections.abc import Mapping
 from datetime import UTC, datetime
 from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, Final
 
 from pydantic import BaseModel
 from websockets.asyncio.server import Server, ServerConnection
@@ -25,6 +27,7 @@ from ahead import __version__
 from ahead.config import AheadConfig, ServerConfig
 from ahead.control.controller import Transition
 from ahead.control.robot_scene import RobotScene
+from ahead.core.geometry import FloatArray
 from ahead.core.intent import Prediction
 from ahead.core.scene import Scene
 from ahead.motion.arm import ArmState
@@ -55,6 +58,9 @@ if TYPE_CHECKING:
     from ahead.perception.runtime import Perception
 
 log = logging.getLogger(__name__)
+
+FOLLOW_HZ: Final = 10.0  # the observers' scene follows the arm's objects this often while they move
+FOLLOW_MOVE_M: Final = 0.002  # ... when one moved more than this since the last update
 
 
 class Service:
@@ -120,8 +126,13 @@ class Service:
             "sessions": 0,
             "failed_sessions": 0,
             "operator_sent": 0,
+            "scene_follows": 0,
         }
         self._operator_t: float | None = None  # headset time of the last `operator` message
+        # The observers' scene follows the arm's own objects (the simulator's boxes): the positions
+        # last sent to them, None when they should get a full update (a new observer).
+        self._followed: dict[str, tuple[float, float, float]] | None = None
+        self._follower: asyncio.Task[None] | None = None
 
     def _perception(self) -> Perception:
         """ArUco tracking of the objects: the camera plugin and its files, checked before anything runs."""
@@ -190,6 +201,42 @@ class Service:
             await self.perception.start()
         self._server = await serve(self)
         self._flusher = asyncio.create_task(self._flush_recordings(), name="recording-flush")
+        if self.robot is not None and self.robot.object_poses():
+            self._follower = asyncio.create_task(self._follow_objects(), name="observers-follow")
+
+    async def _follow_objects(self) -> None:
+        """The observers' scene follows the boxes the arm moves (``RobotPlugin.object_poses``: the
+        simulator's) at FOLLOW_HZ while any moved more than FOLLOW_MOVE_M since the last update. Only
+        observers get it: the controller's scene is the operator's world, which the arm does not move."""
+        assert self.robot is not None
+        while True:
+            await asyncio.sleep(1.0 / FOLLOW_HZ)
+            if not self.observers:
+                continue
+            msg = self._followed_scene(self.robot.object_poses())
+            if msg is not None:
+                self.counters["scene_follows"] += 1
+                self.broadcast_observers(msg.model_dump_json())
+
+    def _followed_scene(self, poses: Mapping[str, FloatArray]) -> SceneMsg | None:
+        cal = self.state.calibration
+        last = self._followed or {}
+        now: dict[str, tuple[float, float, float]] = {}
+        moved = self._followed is None
+        for o in self.scene_msg.objects:
+            if o.id not in poses:
+                continue
+            x, y, z = (float(v) for v in cal.point_to_headset(poses[o.id]))
+            now[o.id] = (x, y, z)
+            before = last.get(o.id, o.position)
+            moved |= math.dist(before, now[o.id]) > FOLLOW_MOVE_M
+        if not moved or not now:
+            return None
+        self._followed = now
+        objects = [
+            o.model_copy(update={"position": now[o.id]}) if o.id in now else o for o in self.scene_msg.objects
+        ]
+        return self.scene_msg.model_copy(update={"objects": objects})
 
     async def _flush_recordings(self) -> None:
         # Recorders flush when written to; this covers quiet spells, so a crash loses at most ~1 s.
@@ -201,6 +248,11 @@ class Service:
                     session.recorder.flush_if_due()
 
     async def stop(self) -> None:
+        if self._follower is not None:
+            self._follower.cancel()
+            with contextlib.suppress(asyncio.CancelledError):
+                await self._follower
+            self._follower = None
         if self.perception is not None:
             await self.perception.stop()
         if self._flusher is not None:
@@ -404,6 +456,7 @@ class Service:
 
     def add_observer(self, ws: ServerConnection) -> None:
         self.observers.add(ws)
+        self._followed = None  # the newcomer got the headset's scene: send where the boxes are now
 
     def remove_observer(self, ws: ServerConnection) -> None:
         self.observers.discard(ws)
@@ -440,6 +493,7 @@ class Service:
                 }
             )
         self.scene_msg = msg
+        self._followed = None
         await self._publish(self.scene_msg)
 
     async def send_cue(self, cue: Cue) -> None:

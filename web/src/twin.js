@@ -115,6 +115,18 @@ export class Twin {
 
   /** Build the objects and slots of a `scene` message (replacing the previous ones). */
   setScene(msg) {
+    // The same objects and slots again (the service's scene following the simulated boxes, several
+    // times a second): move the meshes, do not rebuild them.
+    const key = JSON.stringify([msg.objects.map((o) => [o.id, o.size, o.tracked ?? null]), msg.slots.map((x) => [x.id, x.radius, x.centre])]);
+    if (key === this._sceneKey) {
+      for (const o of msg.objects) {
+        const item = this.items.get(o.id);
+        item.mesh.position.set(...unityToXrPosition(o.position));
+        item.mesh.quaternion.set(...unityToXrQuaternion(o.rotation)).normalize();
+      }
+      return;
+    }
+    this._sceneKey = key;
     for (const child of [...this.sceneRoot.children]) {
       this.sceneRoot.remove(child);
       child.geometry?.dispose();

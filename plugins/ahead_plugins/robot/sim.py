@@ -19,6 +19,7 @@ import contextlib
 import logging
 import math
 import time
+from collections.abc import Mapping
 from pathlib import Path
 from typing import TYPE_CHECKING, Literal
 
@@ -26,6 +27,7 @@ import numpy as np
 from pydantic import Field
 
 from ahead.control.robot_scene import RobotScene
+from ahead.core.geometry import FloatArray
 from ahead.errors import RobotError
 from ahead.motion import ur10e
 from ahead.motion.arm import ArmMotion, ArmState, joints
@@ -139,6 +141,12 @@ class SimRobot(RobotPlugin):
             status=self.motion.status,
             holding_id=holding,
         )
+
+    def object_poses(self) -> Mapping[str, FloatArray]:
+        """The simulated boxes' centres (base frame): the observers' twin follows what the arm carries."""
+        if self.world is None:
+            return {}
+        return {o.id: self.world.object_pose(o.id)[0] for o in self.world.objects}
 
     @property
     def log(self) -> list[tuple[float, str, str]]:
