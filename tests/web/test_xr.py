@@ -176,9 +176,15 @@ async def test_the_xr_mode_streams_the_hand_and_the_interaction(
             )
             page_state = await page.evaluate(
                 "() => { const a = window.ahead; return {sent: a.xr.sent, recent: a.xr.recent,"
-                " intents: a.intents, errors: a.errors, graph: a.sceneGraph(),"
+                " intents: a.intents, errors: a.errors, graph: a.sceneGraph(), cues: a.xr.cues,"
+                " rate: a.xr.rateHz, latency: a.xr.latency,"
                 " box: a.twin.items.get('red_box').mesh.position.toArray()}; }"
             )
+            # the headset's feedback: a sound on grasp and on release, the frame rate and robot latency
+            assert page_state["cues"]["grasp"] == 1 and page_state["cues"]["release"] == 1, page_state["cues"]
+            assert page_state["rate"] and page_state["rate"] > 1, page_state["rate"]
+            latency = page_state["latency"]
+            assert latency is not None and -0.1 < latency < 2.0, latency
 
             # 3. the operator recentres: the page stops sending at once and asks for the table again
             before = await page.evaluate("window.ahead.xr.sent.frames")

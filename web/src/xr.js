@@ -17,6 +17,7 @@ import { placementFromViewer, TablePlacer, TIP_RADIUS_M, toWorld, toWorldQuatern
 import { Interaction, DwellProgress, Grip, palmDown } from './interaction.js';
 import { unityToXrPosition } from './frames.js';
 import { MAX_BUFFERED_BYTES } from './protocol.js';
+import { Cues } from './sounds.js';
 import { TextPanel, ExecuteButton, DwellBar } from './xrpanel.js';
 
 export const PLACE_HOLD_S = 0.5;
@@ -63,6 +64,9 @@ export class XrMode {
     this.replaceButton = new ExecuteButton(0.025, { color: 0xffb000, emissive: 0x3a2800, kind: 'replaceButton' });
     this.replaceSince = null;
     this.handsSeen = null; // when a hand was last tracked (the no-hands message)
+    this.cues = new Cues();
+    this.rate = { since: null, frames: 0, hz: null }; // frames sent per second, over 1 s
+    this.latency = null; // s: the robot message's age when it arrived (its t is the headset clock)
     this.interaction = new Interaction();
     this.dwell = null;
     this.placeGrips = { left: new Grip(), right: new Grip() };
@@ -75,6 +79,7 @@ export class XrMode {
 
   /** Enter the immersive session (call from a user gesture on a headset). */
   async start() {
+    this.cues.start(); // inside the Enter XR gesture: audio may start
     const modes = await xrModes();
     if (!modes.length) throw new Error('this browser offers no immersive WebXR session');
     const mode = modes.includes(this.preferred) ? this.preferred : modes[0];
@@ -109,6 +114,13 @@ export class XrMode {
     const rate = Number.isFinite(session.frameRate) && session.frameRate > 0 ? session.frameRate : 72;
     this.client = this.connect('controller', { trackingHz: Math.min(120, Math.max(30, rate)), handedness: this.handedness });
     this.client.on('welcome', (m) => this._welcome(m));
+    this.client.on('controller', (m) => {
+      if (m.state === 'commit' && m.previous !== 'commit') this.cues.play('commit');
+    });
+    // robot.t is the newest frame's t plus its time in the service: now - t is the round trip
+    this.client.on('robot', (m) => {
+      this.latency = performance.now() / 1000 - m.t;
+    });
     this.client.on('scene', (m) => this.interaction.setScene(m));
     session.addEventListener('end', () => this._ended());
     this.twin.onFrame = (time, frame) => frame && this._frame(time, frame);
@@ -213,7 +225,17 @@ export class XrMode {
       return;
     }
     this.lastT = t;
-    if (this.client.send(msg)) this.status.sent.frames += 1;
+    if (this.client.send(msg)) {
+      this.status.sent.frames += 1;
+      const r = this.rate;
+      r.since ??= t;
+      r.frames += 1;
+      if (t - r.since >= 1) {
+        r.hz = r.frames / (t - r.since);
+        r.since = t;
+        r.frames = 0;
+      }
+    }
     this.status.sent.dropped = this.client.droppedFrames; // behind a stalled link (protocol.js)
     // the raw XR middle metacarpal and proximal of the last frames sent: the tests recompute the palm
     const raw = hands.hand;
@@ -223,6 +245,9 @@ export class XrMode {
     const other = hands.other ? frameFromXR(t, world(hands.other), worldViewer).joints : null;
     const step = this.interaction.step(msg.tracked ? msg.joints : null, other, this.state.cue, msg.head.position);
     this.status.systemPinches = this.interaction.systemPinches;
+    this.status.cues = this.cues.played;
+    this.status.rateHz = this.rate.hz;
+    this.status.latency = this.latency;
     for (const e of step.events) this._send({ type: 'event', t, ...e }, this.status.sent.events);
     for (const s of step.selects) this._send({ type: 'select', t, ...s }, this.status.sent.selects);
     if (step.carried) this.twin.moveObject(step.carried.id, step.carried.position);
@@ -263,7 +288,10 @@ export class XrMode {
   }
 
   _send(msg, log) {
-    if (this.client.send(msg)) log.push(msg);
+    if (!this.client.send(msg)) return;
+    log.push(msg);
+    if (msg.type === 'event' && (msg.kind === 'grasp' || msg.kind === 'release')) this.cues.play(msg.kind);
+    if (msg.type === 'select' && msg.action === 'execute') this.cues.play(msg.target === 'object' ? 'grasp' : 'release');
   }
 
   /** Table placement: the world follows the viewer until two held pinches mark the near edge. */
@@ -310,8 +338,15 @@ export class XrMode {
     if (this.client?.ws && this.client.ws.bufferedAmount > MAX_BUFFERED_BYTES) lines.push(['the link is stalled: frames are dropped, the robot holds', '#f87171']);
     lines.push([conn === 'session' ? `AHEAD: connected (${s.welcome?.interface ?? 'no robot'})` : `AHEAD: ${conn}`, conn === 'session' ? '#4ade80' : '#f87171']);
     if (s.cue) lines.push([`${s.cue.state}: ${s.cue.message}`, { idle: '#f87171', recording: '#4ade80', confirm: '#ffb000' }[s.cue.state]]);
+    const i = s.intents;
+    if (i.top1) lines.push([`predicted ${i.phase}: ${i.top1} ${(100 * i.prob).toFixed(0)}%`, '#9bd4ff']);
     const c = s.controller[s.controller.length - 1];
-    if (c) lines.push([`robot: ${c.phase} ${c.state}${c.target_id ? ` ${c.target_id}` : ''}`]);
+    if (c) lines.push([`robot: ${c.phase} ${c.state}${c.target_id ? ` ${c.target_id}` : ''}${c.state === 'hold' ? ` (${c.reason})` : ''}`.slice(0, 90), c.state === 'hold' ? '#ffb000' : undefined]);
+    const link = [];
+    if (this.rate.hz) link.push(`${this.rate.hz.toFixed(0)} Hz`);
+    if (this.latency !== null && this.latency > -1 && this.latency < 10) link.push(`robot ${(1000 * this.latency).toFixed(0)} ms`);
+    if (this.status.sent.dropped) link.push(`${this.status.sent.dropped} frames dropped`);
+    if (link.length) lines.push([link.join(', '), '#9aa3b2']);
     if (this.status.noHands) lines.push([this.status.noHands, '#f87171']);
     else if (this.last && this.status.lastFrame && !this.status.lastFrame.tracked) lines.push(['hand not tracked: the robot holds', '#f87171']);
     if (this.interaction.interfaceName === 'ui') {
