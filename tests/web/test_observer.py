@@ -124,6 +124,20 @@ async def test_the_observer_page_shows_the_live_twin(running_service: Any, scene
             assert spread < 1e-3, (robot["baseMin"], robot["baseMax"])
             assert robot["basePosition"] == pytest.approx([0.0, 0.0, -0.6], abs=1e-3)
 
+            # a colour per slot (the chart draws each candidate in it); the HUD names the operator
+            slot_colours = await page.evaluate(
+                "() => [...window.ahead.twin.items.values()].filter((i) => i.kind === 'slot')"
+                ".map((i) => i.colour.getHexString())"
+            )
+            assert len(set(slot_colours)) == len(scene.slots), slot_colours
+            assert "hand" in await page.evaluate("document.getElementById('operator').textContent")
+            # the side panel keeps the robot clear of it, and collapses; the camera presets
+            assert await page.evaluate("window.ahead.twin.coverRight") == 400
+            await page.click("#collapse")
+            assert await page.evaluate("window.ahead.twin.coverRight") == 0
+            for name in ("operator", "top", "robot"):
+                await page.click(f"#views button[data-view={name}]")
+                assert await page.evaluate("window.ahead.twin.viewName") == name
             assert SCREENSHOT.stat().st_size > 20_000, "the screenshot looks blank"
             colours = await page.evaluate(CANVAS_COLOURS)
             assert colours > 20, f"the WebGL canvas has {colours} colours: nothing drawn?"

@@ -25,9 +25,10 @@ from ahead.protocol.codec import decode
 from ahead.protocol.messages import Event, Frame
 from ahead.recording import read_messages
 from ahead.server.web import DIST
-from tests.web.test_observer import _playwright
+from tests.web.test_observer import SCREENSHOT, _playwright
 
 CHROMIUM = Path("/usr/bin/chromium")
+XR_SCREENSHOT = SCREENSHOT.with_name("xr.png")
 ARGS = ["--no-sandbox", "--use-gl=swiftshader", "--enable-unsafe-swiftshader"]
 
 # a browser drawing on the CPU (swiftshader) and a service in one process: slow on a loaded machine
@@ -129,7 +130,7 @@ async def test_the_xr_mode_streams_the_hand_and_the_interaction(
         browser = await p.chromium.launch(executable_path=str(CHROMIUM), args=ARGS)
         try:
             # a small window and a tenth of the Quest's framebuffer: swiftshader draws on the CPU
-            page = await browser.new_page(viewport={"width": 320, "height": 200})
+            page = await browser.new_page(viewport={"width": 480, "height": 300})
             console: list[str] = []
             page.on("console", lambda m: console.append(f"{m.type}: {m.text}"))
             page.on("pageerror", lambda e: console.append(f"pageerror: {e}"))
@@ -170,6 +171,8 @@ async def test_the_xr_mode_streams_the_hand_and_the_interaction(
             await page.wait_for_function(
                 "() => window.ahead.intents.phase === 'slot' && window.ahead.intents.ready", timeout=15_000
             )
+            XR_SCREENSHOT.parent.mkdir(parents=True, exist_ok=True)
+            await page.screenshot(path=str(XR_SCREENSHOT))  # the emulated headset's view, mid-carry
             await page.wait_for_function("() => window.__drive.done", timeout=20_000)
             await page.wait_for_function(
                 "() => window.ahead.xr.sent.events.some((e) => e.kind === 'release')", timeout=10_000

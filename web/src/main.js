@@ -25,9 +25,38 @@ function hud() {
   $('controller').textContent = c ? `${c.phase}/${c.state}${c.target_id ? ` ${c.target_id}` : ''}` : '-';
   const r = state.robot;
   $('robot').textContent = r.updates ? `${r.state ?? '?'}${r.holdingId ? ` holding ${r.holdingId}` : ''}, gripper ${(1000 * (r.gripper?.width_m ?? 0)).toFixed(0)} mm` : '-';
+  const o = state.operator;
+  const hz = intentRate();
+  $('operator').textContent = o ? `${o.tracked ? 'hand tracked' : 'hand lost: the robot holds'}${hz ? `, ${hz.toFixed(0)} frames/s` : ''}` : '-';
+  $('operator').className = o && !o.tracked ? 'bad' : '';
+  if (c?.state === 'hold') $('controller').textContent += ` (${c.reason})`;
   const e = state.errors[state.errors.length - 1];
   $('error').textContent = e ? `${e.code}: ${e.message}` : '';
 }
+
+// Frames per second as the observer sees them: one intent per accepted frame (over the last 2 s).
+const intentTimes = [];
+function intentRate() {
+  const now = performance.now() / 1000;
+  while (intentTimes.length && now - intentTimes[0] > 2) intentTimes.shift();
+  return intentTimes.length > 1 ? intentTimes.length / 2 : null;
+}
+
+// The side panel: collapsible, and the view keeps the robot clear of it.
+const PANEL_PX = 400;
+function layout() {
+  const collapsed = document.body.classList.contains('collapsed') || window.innerWidth <= 800;
+  twin.setCover(collapsed ? 0 : PANEL_PX);
+  $('collapse').innerHTML = document.body.classList.contains('collapsed') ? '&#9666;' : '&#9656;';
+  $('collapse').title = document.body.classList.contains('collapsed') ? 'show the panel' : 'hide the panel';
+}
+$('collapse').onclick = () => {
+  document.body.classList.toggle('collapsed');
+  layout();
+};
+window.addEventListener('resize', layout);
+for (const b of document.querySelectorAll('#views button')) b.onclick = () => twin.view(b.dataset.view);
+layout();
 
 const chart = new IntentChart($('chart'), (id) => {
   const item = twin.items.get(id);
@@ -37,7 +66,10 @@ state.chart = chart;
 
 const ui = {
   changed: hud,
-  intent: (m) => chart.push(m),
+  intent: (m) => {
+    chart.push(m);
+    intentTimes.push(performance.now() / 1000);
+  },
   transition(m) {
     chart.mark(m);
     const li = document.createElement('li');

@@ -93,7 +93,32 @@ export class Twin {
     const h = this.container.clientHeight || window.innerHeight;
     this.renderer.setSize(w, h);
     this.camera.aspect = w / h;
+    // a side panel `coverRight` px wide covers the right of the view: centre the scene in the rest
+    const cover = Math.min(this.coverRight ?? 0, w / 2);
+    if (cover > 0) this.camera.setViewOffset(w + cover, h, cover, 0, w, h);
+    else this.camera.clearViewOffset();
     this.camera.updateProjectionMatrix();
+  }
+
+  /** The side panel's width over the view (0: none or collapsed), so the robot stays in the clear. */
+  setCover(px) {
+    this.coverRight = px;
+    this.resize();
+  }
+
+  /** Camera presets: the operator's eyes, straight above the table, or behind the robot. */
+  view(name) {
+    const views = {
+      operator: [[0, 0.47, 0.65], [0, 0.0, -0.1]], // three.js frame: Unity z mirrored (protocol EYES)
+      top: [[0, 1.9, -0.15], [0, 0, -0.16]],
+      robot: [[0.0, 0.95, -1.55], [0, 0.05, -0.05]],
+    };
+    const v = views[name];
+    if (!v) throw new Error(`view ${name}: one of ${Object.keys(views).join(', ')}`);
+    this.camera.position.set(...v[0]);
+    this.controls.target.set(...v[1]);
+    this.controls.update();
+    this.viewName = name;
   }
 
   _table() {
@@ -145,8 +170,9 @@ export class Twin {
       this.sceneRoot.add(mesh);
       this.items.set(o.id, { kind: 'object', mesh, material, colour });
     });
-    msg.slots.forEach((s) => {
-      const colour = new THREE.Color(0x67c6e3);
+    msg.slots.forEach((s, i) => {
+      // a hue of its own per slot (the chart draws each candidate in its item's colour)
+      const colour = new THREE.Color().setHSL((0.52 + 0.17 * i) % 1, 0.6, 0.62);
       const material = new THREE.MeshStandardMaterial({ color: colour, transparent: true, opacity: 0.16, depthWrite: false });
       const mesh = new THREE.Mesh(new THREE.SphereGeometry(s.radius, 32, 16), material);
       mesh.position.set(...unityToXrPosition(s.centre));
