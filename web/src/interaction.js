@@ -17,7 +17,10 @@
 // slot selects it (`select`), touching the execute button executes the selection.
 import { rotateVector, quatConjugate } from './frames.js';
 
-export const PINCH_CLOSE = 0.02;
+// WebXR tip joints are the fingertips' centres, 8-10 mm inside the pads (XRJointPose.radius): touching
+// tips are 1.6-2 cm apart, so a 2 cm threshold missed real pinches. 2.5 cm keeps 5 mm above contact for
+// tracking jitter; the 1.5 cm of hysteresis to PINCH_OPEN is several times a Quest's few mm of jitter.
+export const PINCH_CLOSE = 0.025;
 export const PINCH_OPEN = 0.04;
 export const GRAB_CLOSE = 0.065;
 export const GRAB_OPEN = 0.085;

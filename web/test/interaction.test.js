@@ -170,3 +170,28 @@ test('dwell progress restarts when the palm moves to another object', () => {
   assert.equal(d.step(2.0, hand([0.2, 0.1, 0]), objs).progress, 1);
   void rotateVector;
 });
+
+test('a noisy real pinch: touching tips 1.6-2.2 cm apart with 3 mm of jitter close once and open once', () => {
+  let seed = 7;
+  const noise = () => {
+    seed = (seed * 16807) % 2147483647; // a small deterministic generator (Park-Miller)
+    return (seed / 2147483647 - 0.5) * 2 * 0.003 * Math.sqrt(3); // uniform, SD 3 mm
+  };
+  for (const contact of [0.016, 0.019, 0.022]) {
+    const grip = new Grip();
+    const edges = { closed: 0, opened: 0 };
+    // open (6 cm) -> closing -> held at contact for 1 s -> opening -> open, 90 Hz, with dropouts
+    const gap = (k) => (k < 60 ? 0.06 : k < 90 ? 0.06 - ((0.06 - contact) * (k - 60)) / 30 : k < 180 ? contact : k < 210 ? contact + ((0.06 - contact) * (k - 180)) / 30 : 0.06);
+    for (let k = 0; k < 300; k++) {
+      const lost = k % 37 > 32; // 50 ms dropouts: the grip keeps its state
+      const j = Array.from({ length: 26 }, () => [0, 0.3, 0]);
+      j[5] = [noise(), 0.3 + noise(), noise()];
+      j[10] = [gap(k) + noise(), 0.3 + noise(), noise()];
+      for (const tip of [15, 20, 25]) j[tip] = [0, 0.3, 0.1];
+      const e = grip.update(lost ? null : j);
+      edges.closed += e.pinched ? 1 : 0;
+      edges.opened += e.opened ? 1 : 0;
+    }
+    assert.deepEqual(edges, { closed: 1, opened: 1 }, `contact ${contact}`);
+  }
+});
