@@ -286,3 +286,40 @@ async def test_the_xr_mode_streams_the_hand_and_the_interaction(
         assert np.allclose(f.joints[0], palm, atol=1e-6), (f.t, f.joints[0], palm)
         checked += 1
     assert checked > 20, checked
+
+
+async def test_passthrough_ar_with_the_left_hand(running_service: Any, scene: Scene) -> None:
+    """`#xr=ar&hand=left`: an immersive-ar session (the table drawn as a grid over the real one), the
+    left hand places the table and operates; the service is told (`hello.handedness`) and mirrors it."""
+    async_playwright = _playwright()
+    async with (
+        running_service(window__max_gap_s=0.3, controller__hold_after_s=0.5) as service,
+        async_playwright() as p,
+    ):
+        browser = await p.chromium.launch(executable_path=str(CHROMIUM), args=ARGS)
+        try:
+            page = await browser.new_page(viewport={"width": 320, "height": 200})
+            console: list[str] = []
+            page.on("pageerror", lambda e: console.append(f"pageerror: {e}"))
+            await page.goto(f"http://127.0.0.1:{service.port}/#emulate=quest3&scale=0.1&xr=ar&hand=left")
+            await page.wait_for_function("() => window.ahead && window.ahead.xr", timeout=30_000)
+            await page.click("#enter-xr")
+            await page.wait_for_function("() => window.ahead.xr.hands === 2", timeout=20_000)
+            assert await page.evaluate("window.ahead.xr.mode") == "immersive-ar"
+            left = "window.ahead.xrDevice.hands.left"
+            await page.evaluate(f"() => {left}.updatePinchValue(1)")
+            await page.wait_for_function("() => window.ahead.xr.placing === 'second'", timeout=10_000)
+            await page.evaluate(f"() => {left}.updatePinchValue(0)")
+            frames = await page.evaluate("window.ahead.xr.xrFrames")
+            await page.wait_for_function(f"() => window.ahead.xr.xrFrames > {frames + 3}", timeout=10_000)
+            await page.evaluate(f"() => {{ const h = {left}; h.position.x += 0.8; h.updatePinchValue(1); }}")
+            await page.wait_for_function("() => window.ahead.xr.placed", timeout=10_000)
+            await page.evaluate(f"() => {left}.updatePinchValue(0)")
+            await page.wait_for_function("() => window.ahead.xr.sent.frames > 20", timeout=15_000)
+            assert service.controller is not None
+            assert service.controller.hello.handedness == "left"
+            grid = await page.evaluate("window.ahead.twin.tableTop.visible")
+            assert grid is False  # passthrough: the real table shows through
+        finally:
+            await browser.close()
+    assert not console, console
