@@ -323,3 +323,34 @@ async def test_passthrough_ar_with_the_left_hand(running_service: Any, scene: Sc
         finally:
             await browser.close()
     assert not console, console
+
+
+async def test_the_tls_auto_certificate_gives_the_page_a_secure_context(
+    running_service: Any, tmp_path: Path
+) -> None:
+    """A headset reaches the page over the LAN, where WebXR needs https: with `--tls auto`'s own
+    self-signed certificate (accepted once, as on a Quest) the page is a secure context, joins over
+    wss:// with its token and offers Enter XR."""
+    from ahead.server.tls import auto_certificate
+
+    async_playwright = _playwright()
+    made = auto_certificate(tmp_path / "tls", addresses=[])
+    token = "a-long-enough-token"
+    async with (
+        running_service(
+            server__tls_cert=str(made.cert), server__tls_key=str(made.key), server__auth_token=token
+        ) as service,
+        async_playwright() as p,
+    ):
+        assert service.url.startswith("wss://")
+        browser = await p.chromium.launch(executable_path=str(CHROMIUM), args=ARGS)
+        try:
+            context = await browser.new_context(ignore_https_errors=True)  # the once-only warning
+            page = await context.new_page()
+            await page.goto(f"https://127.0.0.1:{service.port}/#token={token}&emulate=quest3&scale=0.1")
+            await page.wait_for_function("() => window.ahead && window.ahead.connected", timeout=30_000)
+            assert await page.evaluate("window.isSecureContext")
+            assert await page.evaluate("window.ahead.welcome.role") == "observer"
+            await page.wait_for_selector("#enter-xr:not([hidden])", timeout=10_000)
+        finally:
+            await browser.close()
