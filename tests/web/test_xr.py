@@ -35,7 +35,8 @@ ARGS = ["--no-sandbox", "--use-gl=swiftshader", "--enable-unsafe-swiftshader"]
 pytestmark = [pytest.mark.asyncio, pytest.mark.timeout(300)]
 
 # Drives the emulated right hand along keyframes {t, p: hand position (XR), pinch}, interpolated on the
-# page's clock; `lost: true` keyframes disconnect the hand (tracking loss) until the next one.
+# page's clock, with a few mm of jitter; `lost: true` keyframes disconnect the hand (tracking loss)
+# until the next one.
 DRIVER = """(keys) => {
   const hand = window.ahead.xrDevice.hands.right;
   const t0 = performance.now() / 1000;
@@ -46,7 +47,9 @@ DRIVER = """(keys) => {
     while (k < keys.length - 1 && keys[k + 1].t <= t) k++;
     const a = keys[k], b = keys[Math.min(k + 1, keys.length - 1)];
     const f = b.t > a.t ? Math.min(1, Math.max(0, (t - a.t) / (b.t - a.t))) : 1;
-    const p = a.p.map((v, i) => v + f * (b.p[i] - v));
+    // a real hand is never still: 2 mm of tracking jitter on every sample (the emulated one has none)
+    const jitter = () => 0.004 * (Math.random() + Math.random() + Math.random() - 1.5);
+    const p = a.p.map((v, i) => v + f * (b.p[i] - v) + jitter());
     hand.position.set(p[0], p[1], p[2]);
     hand.updatePinchValue(a.pinch + f * (b.pinch - a.pinch));
     hand.connected = !a.lost;
