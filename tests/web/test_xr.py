@@ -14,6 +14,8 @@ release came with the scene's ids; on the page's side, the intents it received a
 from __future__ import annotations
 
 import json
+from collections.abc import AsyncIterator
+from contextlib import asynccontextmanager
 from pathlib import Path
 from typing import Any
 
@@ -115,10 +117,29 @@ def _check_placement(placement: dict[str, Any], yaw: float) -> None:
     assert abs(placement["yaw"] - yaw) < 1e-6, placement["yaw"]
 
 
+@asynccontextmanager
+async def _in_xr(port: int, fragment: str, viewport: dict[str, int]) -> AsyncIterator[tuple[Any, list[str]]]:
+    """Chromium on the page with the emulated Quest 3 (``fragment`` after ``emulate=quest3&scale=0.1``),
+    in XR with both hands tracked: (page, console lines)."""
+    async with _playwright()() as p:
+        browser = await p.chromium.launch(executable_path=str(CHROMIUM), args=ARGS)
+        try:
+            page = await browser.new_page(viewport=viewport)
+            console: list[str] = []
+            page.on("console", lambda m: console.append(f"{m.type}: {m.text}"))
+            page.on("pageerror", lambda e: console.append(f"pageerror: {e}"))
+            await page.goto(f"http://127.0.0.1:{port}/#emulate=quest3&scale=0.1&{fragment}")
+            await page.wait_for_function("() => window.ahead && window.ahead.xr", timeout=30_000)
+            await page.click("#enter-xr")
+            await page.wait_for_function("() => window.ahead.xr.hands === 2", timeout=20_000)
+            yield page, console
+        finally:
+            await browser.close()
+
+
 async def test_the_xr_mode_streams_the_hand_and_the_interaction(
     running_service: Any, scene: Scene, tmp_path: Path
 ) -> None:
-    async_playwright = _playwright()
     assert (DIST / "emulate.js").is_file(), "build the page: make web"
     box = next(o for o in scene.objects if o.id == "red_box")
     slot = next(s for s in scene.slots if s.id == "slot_3")
@@ -128,122 +149,107 @@ async def test_the_xr_mode_streams_the_hand_and_the_interaction(
         running_service(
             robot={"type": "sim", "clock": "headset"}, window__max_gap_s=0.3, controller__hold_after_s=0.5
         ) as service,
-        async_playwright() as p,
+        # a small window and a tenth of the Quest's framebuffer: swiftshader draws on the CPU
+        _in_xr(service.port, "xr=vr", {"width": 480, "height": 300}) as (page, console),
     ):
-        browser = await p.chromium.launch(executable_path=str(CHROMIUM), args=ARGS)
-        try:
-            # a small window and a tenth of the Quest's framebuffer: swiftshader draws on the CPU
-            page = await browser.new_page(viewport={"width": 480, "height": 300})
-            console: list[str] = []
-            page.on("console", lambda m: console.append(f"{m.type}: {m.text}"))
-            page.on("pageerror", lambda e: console.append(f"pageerror: {e}"))
-            await page.goto(f"http://127.0.0.1:{service.port}/#emulate=quest3&scale=0.1&xr=vr")
-            await page.wait_for_function("() => window.ahead && window.ahead.xr", timeout=30_000)
-            await page.click("#enter-xr")
-            await page.wait_for_function("() => window.ahead.xr.hands === 2", timeout=20_000)
+        # 1. place the table: two held pinches on the corners of its (turned) near edge
+        placed = await _place(page, TABLE_YAW, 0.9)
+        placement, pinch_offset = placed["placement"], placed["offset"]
+        _check_placement(placement, TABLE_YAW)
+        await page.wait_for_function("() => window.ahead.connected", timeout=10_000)
+        start = await page.evaluate(HAND_AT)
 
-            # 1. place the table: two held pinches on the corners of its (turned) near edge
-            placed = await _place(page, TABLE_YAW, 0.9)
-            placement, pinch_offset = placed["placement"], placed["offset"]
-            _check_placement(placement, TABLE_YAW)
-            await page.wait_for_function("() => window.ahead.connected", timeout=10_000)
-            start = await page.evaluate(HAND_AT)
+        # 2. reach, pinch the box, carry it to the slot (tracking lost on the way), let go
+        def at(unity: Any) -> list[float]:
+            return list(_xr_of(placement, unity) - pinch_offset)
 
-            # 2. reach, pinch the box, carry it to the slot (tracking lost on the way), let go
-            def at(unity: Any) -> list[float]:
-                return list(_xr_of(placement, unity) - pinch_offset)
+        above = [box.position[0], 0.22, box.position[2]]
+        grasp = [box.position[0], box.position[1] + 0.02, box.position[2]]
+        mid = [0.5 * (grasp[0] + slot.centre[0]), 0.25, 0.5 * (grasp[2] + slot.centre[2])]
+        keys = [
+            {"t": 0.0, "p": start, "pinch": 1},
+            {"t": 0.4, "p": start, "pinch": 0},
+            {"t": 1.4, "p": at(above), "pinch": 0},
+            {"t": 2.0, "p": at(grasp), "pinch": 0},
+            {"t": 2.4, "p": at(grasp), "pinch": 1},
+            {"t": 3.2, "p": at(mid), "pinch": 1, "lost": True},
+            {"t": 3.5, "p": at(mid), "pinch": 1},
+            {"t": 4.4, "p": at(slot.centre), "pinch": 1},
+            {"t": 4.8, "p": at(slot.centre), "pinch": 1},
+            {"t": 5.2, "p": at(slot.centre), "pinch": 0},
+            {"t": 5.6, "p": at(slot.centre), "pinch": 0},
+        ]
+        await page.evaluate(DRIVER, keys)
+        # while carrying, the page shows the slot phase's intents
+        await page.wait_for_function(
+            "() => window.ahead.intents.phase === 'slot' && window.ahead.intents.ready", timeout=15_000
+        )
+        XR_SCREENSHOT.parent.mkdir(parents=True, exist_ok=True)
+        await page.screenshot(path=str(XR_SCREENSHOT))  # the emulated headset's view, mid-carry
+        await page.wait_for_function("() => window.__drive.done", timeout=20_000)
+        await page.wait_for_function(
+            "() => window.ahead.xr.sent.events.some((e) => e.kind === 'release')", timeout=10_000
+        )
+        page_state = await page.evaluate(
+            "() => { const a = window.ahead; return {sent: a.xr.sent, recent: a.xr.recent,"
+            " intents: a.intents, errors: a.errors, graph: a.sceneGraph(), cues: a.xr.cues,"
+            " rate: a.xr.rateHz, latency: a.xr.latency,"
+            " box: a.twin.items.get('red_box').mesh.position.toArray()}; }"
+        )
+        # the headset's feedback: a sound on grasp and on release, the frame rate and robot latency
+        assert page_state["cues"]["grasp"] == 1 and page_state["cues"]["release"] == 1, page_state["cues"]
+        assert page_state["rate"] and page_state["rate"] > 1, page_state["rate"]
+        latency = page_state["latency"]
+        assert latency is not None and -0.1 < latency < 2.0, latency
 
-            above = [box.position[0], 0.22, box.position[2]]
-            grasp = [box.position[0], box.position[1] + 0.02, box.position[2]]
-            mid = [0.5 * (grasp[0] + slot.centre[0]), 0.25, 0.5 * (grasp[2] + slot.centre[2])]
-            keys = [
-                {"t": 0.0, "p": start, "pinch": 1},
-                {"t": 0.4, "p": start, "pinch": 0},
-                {"t": 1.4, "p": at(above), "pinch": 0},
-                {"t": 2.0, "p": at(grasp), "pinch": 0},
-                {"t": 2.4, "p": at(grasp), "pinch": 1},
-                {"t": 3.2, "p": at(mid), "pinch": 1, "lost": True},
-                {"t": 3.5, "p": at(mid), "pinch": 1},
-                {"t": 4.4, "p": at(slot.centre), "pinch": 1},
-                {"t": 4.8, "p": at(slot.centre), "pinch": 1},
-                {"t": 5.2, "p": at(slot.centre), "pinch": 0},
-                {"t": 5.6, "p": at(slot.centre), "pinch": 0},
-            ]
-            await page.evaluate(DRIVER, keys)
-            # while carrying, the page shows the slot phase's intents
-            await page.wait_for_function(
-                "() => window.ahead.intents.phase === 'slot' && window.ahead.intents.ready", timeout=15_000
-            )
-            XR_SCREENSHOT.parent.mkdir(parents=True, exist_ok=True)
-            await page.screenshot(path=str(XR_SCREENSHOT))  # the emulated headset's view, mid-carry
-            await page.wait_for_function("() => window.__drive.done", timeout=20_000)
-            await page.wait_for_function(
-                "() => window.ahead.xr.sent.events.some((e) => e.kind === 'release')", timeout=10_000
-            )
-            page_state = await page.evaluate(
-                "() => { const a = window.ahead; return {sent: a.xr.sent, recent: a.xr.recent,"
-                " intents: a.intents, errors: a.errors, graph: a.sceneGraph(), cues: a.xr.cues,"
-                " rate: a.xr.rateHz, latency: a.xr.latency,"
-                " box: a.twin.items.get('red_box').mesh.position.toArray()}; }"
-            )
-            # the headset's feedback: a sound on grasp and on release, the frame rate and robot latency
-            assert page_state["cues"]["grasp"] == 1 and page_state["cues"]["release"] == 1, page_state["cues"]
-            assert page_state["rate"] and page_state["rate"] > 1, page_state["rate"]
-            latency = page_state["latency"]
-            assert latency is not None and -0.1 < latency < 2.0, latency
+        # 3. the operator recentres: the page stops sending at once and asks for the table again
+        before = await page.evaluate("window.ahead.xr.sent.frames")
+        # the operator has moved since the placement: a recenter shifts and turns the whole world
+        await page.evaluate(
+            "() => { const d = window.ahead.xrDevice; d.position.x += 0.3; d.position.z -= 0.2;"
+            " d.recenter(); }"
+        )
+        await page.wait_for_function(
+            "() => window.ahead.xr.recentred === 1 && !window.ahead.xr.placed", timeout=10_000
+        )
+        unplaced_at = await page.evaluate("[window.ahead.xr.sent.frames, window.ahead.xr.xrFrames]")
+        assert unplaced_at[0] - before <= 2, "frames went on after the recenter"  # the frame in flight
+        await page.wait_for_function(
+            f"() => window.ahead.xr.xrFrames > {unplaced_at[1] + 10}", timeout=10_000
+        )
+        assert await page.evaluate("window.ahead.xr.sent.frames") == unplaced_at[0]
+        again = await _place(page, 0.0, 0.7)
+        _check_placement(again["placement"], 0.0)
+        # ... and places it again from inside XR: an index fingertip held on the amber button
+        tip = np.array((await page.evaluate("window.ahead.xr.lastJointsXr"))[9])
+        hand = np.array(await page.evaluate(HAND_AT))
+        button = _xr_of(again["placement"], [-0.32, 0.02, -0.4]) - (tip - hand)
+        await page.evaluate(f"() => {HAND}.position.set({button[0]}, {button[1]}, {button[2]})")
+        await page.wait_for_function("() => !window.ahead.xr.placed", timeout=10_000)
+        await page.evaluate(f"() => {HAND}.position.set({hand[0]}, {hand[1]}, {hand[2]})")
+        again = await _place(page, -0.2, 0.8)
+        _check_placement(again["placement"], -0.2)
+        await page.wait_for_function(
+            f"() => window.ahead.xr.sent.frames > {unplaced_at[0] + 5}", timeout=10_000
+        )
 
-            # 3. the operator recentres: the page stops sending at once and asks for the table again
-            before = await page.evaluate("window.ahead.xr.sent.frames")
-            # the operator has moved since the placement: a recenter shifts and turns the whole world
-            await page.evaluate(
-                "() => { const d = window.ahead.xrDevice; d.position.x += 0.3; d.position.z -= 0.2;"
-                " d.recenter(); }"
-            )
-            await page.wait_for_function(
-                "() => window.ahead.xr.recentred === 1 && !window.ahead.xr.placed", timeout=10_000
-            )
-            unplaced_at = await page.evaluate("[window.ahead.xr.sent.frames, window.ahead.xr.xrFrames]")
-            assert unplaced_at[0] - before <= 2, "frames went on after the recenter"  # the frame in flight
-            await page.wait_for_function(
-                f"() => window.ahead.xr.xrFrames > {unplaced_at[1] + 10}", timeout=10_000
-            )
-            assert await page.evaluate("window.ahead.xr.sent.frames") == unplaced_at[0]
-            again = await _place(page, 0.0, 0.7)
-            _check_placement(again["placement"], 0.0)
-            # ... and places it again from inside XR: an index fingertip held on the amber button
-            tip = np.array((await page.evaluate("window.ahead.xr.lastJointsXr"))[9])
-            hand = np.array(await page.evaluate(HAND_AT))
-            button = _xr_of(again["placement"], [-0.32, 0.02, -0.4]) - (tip - hand)
-            await page.evaluate(f"() => {HAND}.position.set({button[0]}, {button[1]}, {button[2]})")
-            await page.wait_for_function("() => !window.ahead.xr.placed", timeout=10_000)
-            await page.evaluate(f"() => {HAND}.position.set({hand[0]}, {hand[1]}, {hand[2]})")
-            again = await _place(page, -0.2, 0.8)
-            _check_placement(again["placement"], -0.2)
-            await page.wait_for_function(
-                f"() => window.ahead.xr.sent.frames > {unplaced_at[0] + 5}", timeout=10_000
-            )
+        # 4. the socket drops under the page: it reconnects as the controller and streams on
+        first = await page.evaluate("window.ahead.sessionId")
+        assert service.controller is not None
+        service.controller.connection.transport.abort()
+        await page.wait_for_function(
+            f"() => window.ahead.connected && ![null, '{first}'].includes(window.ahead.sessionId)",
+            timeout=20_000,
+        )
+        streamed = await page.evaluate("window.ahead.xr.sent.frames")
+        await page.wait_for_function(f"() => window.ahead.xr.sent.frames > {streamed + 5}", timeout=10_000)
+        assert await page.evaluate("window.ahead.welcome.role") == "controller"
 
-            # 4. the socket drops under the page: it reconnects as the controller and streams on
-            first = await page.evaluate("window.ahead.sessionId")
-            assert service.controller is not None
-            service.controller.connection.transport.abort()
-            await page.wait_for_function(
-                f"() => window.ahead.connected && ![null, '{first}'].includes(window.ahead.sessionId)",
-                timeout=20_000,
-            )
-            streamed = await page.evaluate("window.ahead.xr.sent.frames")
-            await page.wait_for_function(
-                f"() => window.ahead.xr.sent.frames > {streamed + 5}", timeout=10_000
-            )
-            assert await page.evaluate("window.ahead.welcome.role") == "controller"
-
-            # 5. the XR session ends: the placement goes with it (a new session's origin may differ)
-            await page.evaluate("() => window.ahead.twin.renderer.xr.getSession().end()")
-            await page.wait_for_function(
-                "() => !window.ahead.xr.active && !window.ahead.xr.placed", timeout=10_000
-            )
-        finally:
-            await browser.close()
+        # 5. the XR session ends: the placement goes with it (a new session's origin may differ)
+        await page.evaluate("() => window.ahead.twin.renderer.xr.getSession().end()")
+        await page.wait_for_function(
+            "() => !window.ahead.xr.active && !window.ahead.xr.placed", timeout=10_000
+        )
 
     sent = page_state["sent"]
     assert [(e["kind"], e.get("object_id") or e.get("slot_id")) for e in sent["events"]] == [
@@ -294,38 +300,26 @@ async def test_the_xr_mode_streams_the_hand_and_the_interaction(
 async def test_passthrough_ar_with_the_left_hand(running_service: Any, scene: Scene) -> None:
     """`#xr=ar&hand=left`: an immersive-ar session (the table drawn as a grid over the real one), the
     left hand places the table and operates; the service is told (`hello.handedness`) and mirrors it."""
-    async_playwright = _playwright()
     async with (
         running_service(window__max_gap_s=0.3, controller__hold_after_s=0.5) as service,
-        async_playwright() as p,
+        _in_xr(service.port, "xr=ar&hand=left", {"width": 320, "height": 200}) as (page, console),
     ):
-        browser = await p.chromium.launch(executable_path=str(CHROMIUM), args=ARGS)
-        try:
-            page = await browser.new_page(viewport={"width": 320, "height": 200})
-            console: list[str] = []
-            page.on("pageerror", lambda e: console.append(f"pageerror: {e}"))
-            await page.goto(f"http://127.0.0.1:{service.port}/#emulate=quest3&scale=0.1&xr=ar&hand=left")
-            await page.wait_for_function("() => window.ahead && window.ahead.xr", timeout=30_000)
-            await page.click("#enter-xr")
-            await page.wait_for_function("() => window.ahead.xr.hands === 2", timeout=20_000)
-            assert await page.evaluate("window.ahead.xr.mode") == "immersive-ar"
-            left = "window.ahead.xrDevice.hands.left"
-            await page.evaluate(f"() => {left}.updatePinchValue(1)")
-            await page.wait_for_function("() => window.ahead.xr.placing === 'second'", timeout=10_000)
-            await page.evaluate(f"() => {left}.updatePinchValue(0)")
-            frames = await page.evaluate("window.ahead.xr.xrFrames")
-            await page.wait_for_function(f"() => window.ahead.xr.xrFrames > {frames + 3}", timeout=10_000)
-            await page.evaluate(f"() => {{ const h = {left}; h.position.x += 0.8; h.updatePinchValue(1); }}")
-            await page.wait_for_function("() => window.ahead.xr.placed", timeout=10_000)
-            await page.evaluate(f"() => {left}.updatePinchValue(0)")
-            await page.wait_for_function("() => window.ahead.xr.sent.frames > 20", timeout=15_000)
-            assert service.controller is not None
-            assert service.controller.hello.handedness == "left"
-            grid = await page.evaluate("window.ahead.twin.tableTop.visible")
-            assert grid is False  # passthrough: the real table shows through
-        finally:
-            await browser.close()
-    assert not console, console
+        assert await page.evaluate("window.ahead.xr.mode") == "immersive-ar"
+        left = "window.ahead.xrDevice.hands.left"
+        await page.evaluate(f"() => {left}.updatePinchValue(1)")
+        await page.wait_for_function("() => window.ahead.xr.placing === 'second'", timeout=10_000)
+        await page.evaluate(f"() => {left}.updatePinchValue(0)")
+        frames = await page.evaluate("window.ahead.xr.xrFrames")
+        await page.wait_for_function(f"() => window.ahead.xr.xrFrames > {frames + 3}", timeout=10_000)
+        await page.evaluate(f"() => {{ const h = {left}; h.position.x += 0.8; h.updatePinchValue(1); }}")
+        await page.wait_for_function("() => window.ahead.xr.placed", timeout=10_000)
+        await page.evaluate(f"() => {left}.updatePinchValue(0)")
+        await page.wait_for_function("() => window.ahead.xr.sent.frames > 20", timeout=15_000)
+        assert service.controller is not None
+        assert service.controller.hello.handedness == "left"
+        grid = await page.evaluate("window.ahead.twin.tableTop.visible")
+        assert grid is False  # passthrough: the real table shows through
+    assert not [c for c in console if c.startswith(("error", "pageerror"))], console
 
 
 async def test_the_tls_auto_certificate_gives_the_page_a_secure_context(

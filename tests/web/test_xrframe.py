@@ -8,6 +8,7 @@ import json
 import shutil
 import subprocess
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import pytest
@@ -39,6 +40,26 @@ def produced() -> dict:
     return dict(json.loads(out.stdout))
 
 
+def _node_map(module: str, call: str, items: list[Any]) -> list[Any]:
+    """``items`` through a web/src module's function under Node: ``call`` is its body for one ``h``."""
+    node = shutil.which("node")
+    if node is None:
+        pytest.skip("no node on PATH: the browser client's pure functions run under Node 20")
+    script = (
+        f"import * as m from './web/src/{module}';"
+        "const items = JSON.parse(process.argv[1]);"
+        f"console.log(JSON.stringify(items.map((h, i) => {call})));"
+    )
+    out = subprocess.run(
+        [node, "--input-type=module", "-e", script, json.dumps(items)],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+        check=True,
+    )
+    return list(json.loads(out.stdout))
+
+
 def test_the_client_frame_is_valid_and_its_palm_is_the_injected_one(produced: dict) -> None:
     first, lost = (decode(json.dumps(f)) for f in produced["frames"])
     assert isinstance(first, Frame) and isinstance(lost, Frame)
@@ -66,9 +87,6 @@ def test_the_page_sends_the_palm_of_the_hand_the_models_were_trained_on() -> Non
     """The synthetic hand (ahead/synth/hand_model.py, the training data's) without its palm, as WebXR
     reports hands: the palm the page rebuilds is the model's palm joint, not the wrist-knuckle midpoint
     it used to send (about 6 mm away in this hand; the issue measured 1.8 cm on Quest hands)."""
-    node = shutil.which("node")
-    if node is None:
-        pytest.skip("no node on PATH: the browser client's pure functions run under Node 20")
     rng = np.random.default_rng(5)
     hands, palms = [], []
     for _ in range(8):
@@ -77,20 +95,8 @@ def test_the_page_sends_the_palm_of_the_hand_the_models_were_trained_on() -> Non
         unity = hand_joints(palm, q / np.linalg.norm(q), rng.uniform(0.01, 0.09), rng.uniform(0.85, 1.15))
         hands.append((unity[1:] * [1, 1, -1]).tolist())  # WebXR: no palm, z mirrored
         palms.append(unity[0])
-    script = (
-        "import { frameFromXR } from './web/src/xrframe.js';"
-        "const hands = JSON.parse(process.argv[1]);"
-        "const viewer = { position: [0, 0.5, -0.6], orientation: [0, 0, 0, 1] };"
-        "console.log(JSON.stringify(hands.map((h, i) => frameFromXR(i, h, viewer))));"
-    )
-    out = subprocess.run(
-        [node, "--input-type=module", "-e", script, json.dumps(hands)],
-        cwd=ROOT,
-        capture_output=True,
-        text=True,
-        check=True,
-    )
-    frames = [decode(json.dumps(f)) for f in json.loads(out.stdout)]
+    viewer = "{ position: [0, 0.5, -0.6], orientation: [0, 0, 0, 1] }"
+    frames = [decode(json.dumps(f)) for f in _node_map("xrframe.js", f"m.frameFromXR(i, h, {viewer})", hands)]
     for f, palm, hand in zip(frames, palms, hands, strict=True):
         assert isinstance(f, Frame)
         assert np.allclose(f.joints[0], palm, atol=1e-9)
@@ -105,9 +111,6 @@ def test_the_pages_palm_normal_is_the_hand_models_for_either_hand() -> None:
     from ahead.core.geometry import rotate
     from ahead.synth.hand_model import PALM_NORMAL
 
-    node = shutil.which("node")
-    if node is None:
-        pytest.skip("no node on PATH: the browser client's pure functions run under Node 20")
     rng = np.random.default_rng(9)
     hands, normals = [], []
     for _ in range(12):
@@ -119,17 +122,6 @@ def test_the_pages_palm_normal_is_the_hand_models_for_either_hand() -> None:
         normals.append(n)
         hands.append({"side": "left", "joints": (joints * [-1, 1, 1]).tolist()})  # mirrored in x
         normals.append(n * [-1, 1, 1])
-    script = (
-        "import { palmNormal } from './web/src/interaction.js';"
-        "const hands = JSON.parse(process.argv[1]);"
-        "console.log(JSON.stringify(hands.map((h) => palmNormal(h.joints, h.side))));"
-    )
-    out = subprocess.run(
-        [node, "--input-type=module", "-e", script, json.dumps(hands)],
-        cwd=ROOT,
-        capture_output=True,
-        text=True,
-        check=True,
-    )
-    for got, want in zip(json.loads(out.stdout), normals, strict=True):
+    got_normals = _node_map("interaction.js", "m.palmNormal(h.joints, h.side)", hands)
+    for got, want in zip(got_normals, normals, strict=True):
         assert float(np.dot(got, want)) > 0.9, (got, want)  # knuckle-plane normal vs the model's
