@@ -98,7 +98,12 @@ class ServerConfig(_Strict):
 class WindowConfig(_Strict):
     frames: int = Field(default=30, ge=2, description="T, frames per model window")
     seconds: float = Field(default=0.5, gt=0, description="time the window spans")
-    max_gap_s: float = Field(default=0.1, gt=0, description="longer tracking gaps make the window not ready")
+    max_gap_s: float = Field(
+        default=0.3,
+        gt=0,
+        description="tracking gaps up to this are interpolated; a longer one makes the window not ready "
+        "(the arm holds) until it has left the window",
+    )
 
 
 class RecordingConfig(_Strict):

@@ -10,7 +10,7 @@ server:
 window:
   frames: 30             # T (paper III-A.1)
   seconds: 0.5
-  max_gap_s: 0.1
+  max_gap_s: 0.3          # tracking gaps up to this are interpolated; longer ones hold (docs/client.md)
 scene: scenes/tabletop.yaml
 intent:
   type: ahead            # the learned model (weights/README.md); `goal` needs no weights; `nearest` is the paper's baseline
