@@ -209,14 +209,17 @@ class Service:
         simulator's) at FOLLOW_HZ while any moved more than FOLLOW_MOVE_M since the last update. Only
         observers get it: the controller's scene is the operator's world, which the arm does not move."""
         assert self.robot is not None
-        while True:
-            await asyncio.sleep(1.0 / FOLLOW_HZ)
-            if not self.observers:
-                continue
-            msg = self._followed_scene(self.robot.object_poses())
-            if msg is not None:
-                self.counters["scene_follows"] += 1
-                self.broadcast_observers(msg.model_dump_json())
+        try:
+            while True:
+                await asyncio.sleep(1.0 / FOLLOW_HZ)
+                if not self.observers:
+                    continue
+                msg = self._followed_scene(self.robot.object_poses())
+                if msg is not None:
+                    self.counters["scene_follows"] += 1
+                    self.broadcast_observers(msg.model_dump_json())
+        except Exception:  # the twin's boxes stop following; the robot and the session go on
+            log.exception("the observers' scene no longer follows the arm's objects")
 
     def _followed_scene(self, poses: Mapping[str, FloatArray]) -> SceneMsg | None:
         cal = self.state.calibration
