@@ -319,6 +319,18 @@ async def test_passthrough_ar_with_the_left_hand(running_service: Any, scene: Sc
         assert service.controller.hello.handedness == "left"
         grid = await page.evaluate("window.ahead.twin.tableTop.visible")
         assert grid is False  # passthrough: the real table shows through
+        # the hand leaves the headset's view: the alert floats where the operator looks
+        await page.evaluate(f"() => {{ {left}.connected = false; }}")
+        await page.wait_for_function("() => window.ahead.xr.alert !== null", timeout=10_000)
+        alert = await page.evaluate(
+            "() => { const m = window.ahead.twin.scene.children.find((c) => c.userData.kind === 'alert');"
+            " return {text: window.ahead.xr.alert, visible: m.visible, at: m.position.toArray(),"
+            " eyes: window.ahead.xr.viewer.position}; }"
+        )
+        assert "hand not tracked" in alert["text"] and alert["visible"], alert
+        assert 0.45 < float(np.linalg.norm(np.subtract(alert["at"], alert["eyes"]))) < 0.7, alert
+        await page.evaluate(f"() => {{ {left}.connected = true; }}")
+        await page.wait_for_function("() => window.ahead.xr.alert === null", timeout=10_000)
     assert not [c for c in console if c.startswith(("error", "pageerror"))], console
 
 

@@ -15,7 +15,7 @@
 import { frameFromXR, MIDDLE_METACARPAL, MIDDLE_PROXIMAL, XR_JOINTS } from './xrframe.js';
 import { placementFromViewer, TablePlacer, TIP_RADIUS_M, toWorld, toWorldQuaternion } from './placement.js';
 import { Interaction, DwellProgress, Grip, palmDown } from './interaction.js';
-import { unityToXrPosition } from './frames.js';
+import { rotateVector, unityToXrPosition } from './frames.js';
 import { MAX_BUFFERED_BYTES } from './protocol.js';
 import { Cues } from './sounds.js';
 import { TextPanel, ExecuteButton, DwellBar } from './xrpanel.js';
@@ -59,6 +59,10 @@ export class XrMode {
     this.client = null;
     this.placement = null; // kept across sessions
     this.panel = new TextPanel();
+    // alerts (red: a hold, a lost hand, a stalled link, an error) also float where the operator looks
+    this.alert = new TextPanel({ width: 0.34, height: 0.05, px: 768 });
+    this.alert.mesh.visible = false;
+    this.alert.mesh.userData = { kind: 'alert' };
     this.button = new ExecuteButton();
     this.dwellBar = new DwellBar();
     this.replaceButton = new ExecuteButton(0.025, { color: 0xffb000, emissive: 0x3a2800, kind: 'replaceButton' });
@@ -104,6 +108,7 @@ export class XrMode {
     this.twin.setPassthrough(mode === 'immersive-ar');
     const world = this.twin.world;
     world.add(this.panel.mesh, this.dwellBar.group, this.replaceButton.mesh);
+    this.twin.scene.add(this.alert.mesh); // in the reference space, not the table's world: it follows the head
     this.panel.mesh.position.set(...unityToXrPosition(PANEL_AT));
     this.replaceButton.mesh.position.set(...unityToXrPosition(REPLACE_AT));
     // A Quest starts at 72 Hz; 90 is offered and halves the hand's age at the model (where refused, 72).
@@ -146,6 +151,7 @@ export class XrMode {
     this.twin.setPlacement(null);
     this.twin.setPassthrough(false);
     this.twin.world.remove(this.panel.mesh, this.dwellBar.group, this.button.mesh, this.replaceButton.mesh);
+    this.twin.scene.remove(this.alert.mesh);
     this.session = null;
     this.status.active = false;
     this.connect('observer', {});
@@ -203,6 +209,7 @@ export class XrMode {
     this.status.hands = hands.count;
     this.status.lastJointsXr = hands.hand;
     this.status.viewer = viewer;
+    this.viewer = viewer;
     // the poses are predicted for the display time: that is the time they describe
     const t = (Number.isFinite(frame.predictedDisplayTime) ? frame.predictedDisplayTime : time) / 1000;
     this._noHands(t, hands);
@@ -328,6 +335,7 @@ export class XrMode {
     const seen = hands.hand || hands.other;
     lines.push([seen ? (step.holding ? 'Hold...' : 'Hand tracked.') : this.status.noHands ?? 'Show your hand to the headset.', seen ? '#4ade80' : '#f87171']);
     this.panel.show(lines);
+    this._alert(lines);
   }
 
   _show() {
@@ -357,5 +365,19 @@ export class XrMode {
     if (e) lines.push([`${e.code}: ${e.message}`.slice(0, 90), '#f87171']);
     if (this.replaceSince !== null) lines.push(['keep touching the amber button to place the table again', '#ffb000']);
     this.panel.show(lines);
+    this._alert(lines);
+  }
+
+  /** The most urgent red line of the panel, 0.55 m ahead of the eyes and a little below the gaze. */
+  _alert(lines) {
+    const red = lines.find(([, colour]) => colour === '#f87171');
+    this.status.alert = red ? red[0] : null;
+    this.alert.mesh.visible = Boolean(red) && Boolean(this.viewer);
+    if (!red || !this.viewer) return;
+    this.alert.show([red]);
+    const { position, orientation } = this.viewer;
+    const ahead = rotateVector(orientation, [0, -0.12, -0.55]);
+    this.alert.mesh.position.set(...[0, 1, 2].map((k) => position[k] + ahead[k]));
+    this.alert.mesh.quaternion.set(...orientation);
   }
 }
