@@ -210,10 +210,10 @@ class PhasePolicy:
         self, t: float, ids: Sequence[str], probs: Sequence[float], palm: FloatArray
     ) -> Decision | None:
         latched = self.latch.update(t, ids, probs)
-        speed = self._speed(t, palm)
+        cfg = self.config
+        speed = self._speed(t, palm) if cfg.commit_speed is not None else None
         hyp = latched if latched is not None else ids[max(range(len(ids)), key=probs.__getitem__)]
         d1, d3 = self.d_top1, self.d_top3
-        cfg = self.config
         # the commit gates: the latch probable in this frame (commit_p) and the hand slowing (commit_speed)
         probable = latched is not None and (
             cfg.commit_p is None or (latched in ids and probs[ids.index(latched)] >= cfg.commit_p)
