@@ -111,7 +111,7 @@ export class XrMode {
     this.twin.scene.add(this.alert.mesh); // in the reference space, not the table's world: it follows the head
     this.panel.mesh.position.set(...unityToXrPosition(PANEL_AT));
     this.replaceButton.mesh.position.set(...unityToXrPosition(REPLACE_AT));
-    // A Quest starts at 72 Hz; 90 is offered and halves the hand's age at the model (where refused, 72).
+    // A Quest starts at 72 Hz; 90 is offered and brings a frame every 11 ms instead of 14 (else 72).
     const rates = session.supportedFrameRates ? Array.from(session.supportedFrameRates) : [];
     if (session.updateTargetFrameRate && rates.includes(TARGET_HZ)) {
       await session.updateTargetFrameRate(TARGET_HZ).catch((err) => this.state.errors.push({ code: 'frame_rate', message: String(err) }));
