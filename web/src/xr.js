@@ -24,6 +24,7 @@ export const PLACE_HOLD_S = 0.5;
 export const TARGET_HZ = 90;
 const NO_HANDS_S = 2; // no tracked hand this long: say why (hand tracking off, or controllers in hand)
 const INDEX_TIP_XR = 9; // WebXR index-finger-tip
+const RED = '#f87171'; // a panel line in this colour is an alert: it also floats before the eyes
 const PANEL_AT = [0, 0.42, 0.55]; // Unity: above the far side of the table, facing the operator
 const BUTTON_AT = [0.32, 0.02, -0.4]; // Unity: the ui interface's execute button, near right corner
 const REPLACE_AT = [-0.32, 0.02, -0.4]; // Unity: "place the table again", near left corner
@@ -57,7 +58,7 @@ export class XrMode {
     this.scale = scale; // the XR framebuffer scale (an emulated headset renders on the CPU: draw less)
     this.session = null;
     this.client = null;
-    this.placement = null; // kept across sessions
+    this.placement = null; // this XR session's, until a recenter or the operator drops it
     this.panel = new TextPanel();
     // alerts (red: a hold, a lost hand, a stalled link, an error) also float where the operator looks
     this.alert = new TextPanel({ width: 0.34, height: 0.05, px: 768 });
@@ -71,7 +72,7 @@ export class XrMode {
     this.cues = new Cues();
     this.rate = { since: null, frames: 0, hz: null }; // frames sent per second, over 1 s
     this.latency = null; // s: the robot message's age when it arrived (its t is the headset clock)
-    this.interaction = new Interaction();
+    this.interaction = new Interaction({ handedness: this.handedness }); // replaced at each welcome
     this.dwell = null;
     this.placeGrips = { left: new Grip(), right: new Grip() };
     this.placer = new TablePlacer(PLACE_HOLD_S);
@@ -219,11 +220,12 @@ export class XrMode {
     }
     const world = (joints) => joints && joints.map((q) => (q === null ? null : toWorld(this.placement, q)));
     const worldViewer = { position: toWorld(this.placement, viewer.position), orientation: toWorldQuaternion(this.placement, viewer.orientation) };
-    if (this._replaceHeld(t, [world(hands.hand), world(hands.other)])) {
+    const [hand, otherHand] = [world(hands.hand), world(hands.other)];
+    if (this._replaceHeld(t, [hand, otherHand])) {
       this.unplace('you asked for it');
       return;
     }
-    const msg = frameFromXR(t, world(hands.hand), worldViewer, this.last);
+    const msg = frameFromXR(t, hand, worldViewer, this.last);
     this.last = msg.joints;
     this.twin.setHand(msg);
     this.status.lastFrame = msg;
@@ -249,7 +251,7 @@ export class XrMode {
     this.status.recent.push({ t, placement: this.status.placements, metacarpal: raw?.[MIDDLE_METACARPAL] ?? null, proximal: raw?.[MIDDLE_PROXIMAL] ?? null });
     if (this.status.recent.length > 600) this.status.recent.shift();
     if (!msg.tracked) this.status.sent.untracked += 1;
-    const other = hands.other ? frameFromXR(t, world(hands.other), worldViewer).joints : null;
+    const other = otherHand ? frameFromXR(t, otherHand, worldViewer).joints : null;
     const step = this.interaction.step(msg.tracked ? msg.joints : null, other, this.state.cue, msg.head.position);
     this.status.systemPinches = this.interaction.systemPinches;
     this.status.cues = this.cues.played;
@@ -306,7 +308,7 @@ export class XrMode {
     this.twin.setPlacement(placementFromViewer(viewer));
     // either hand may place; the grip rules read protocol joints, and for a pinch only distances matter
     let pinch = null;
-    for (const [side, raw] of [[this.handedness, hands.hand], [this.handedness === 'right' ? 'left' : 'right', hands.other]]) {
+    for (const [side, raw] of [[this.handedness, hands.hand], [this.interaction.otherHandedness, hands.other]]) {
       const grip = this.placeGrips[side];
       const joints = raw && raw[4] && raw[9] ? frameFromXR(t, raw, viewer).joints : null;
       grip.update(joints);
@@ -330,10 +332,10 @@ export class XrMode {
     }
     const lines = [['Place the table', '#ffb000']];
     if (this.placer.reason) lines.push([`Again: ${this.placer.reason}.`, '#ffb000']);
-    if (this.placer.error) lines.push([this.placer.error, '#f87171']);
+    if (this.placer.error) lines.push([this.placer.error, RED]);
     lines.push([step.message]);
     const seen = hands.hand || hands.other;
-    lines.push([seen ? (step.holding ? 'Hold...' : 'Hand tracked.') : this.status.noHands ?? 'Show your hand to the headset.', seen ? '#4ade80' : '#f87171']);
+    lines.push([seen ? (step.holding ? 'Hold...' : 'Hand tracked.') : this.status.noHands ?? 'Show your hand to the headset.', seen ? '#4ade80' : RED]);
     this.panel.show(lines);
     this._alert(lines);
   }
@@ -342,10 +344,10 @@ export class XrMode {
     const s = this.state;
     const lines = [];
     const conn = this.client?.state ?? 'idle';
-    if (this.client?.finalReason) lines.push([this.client.finalReason.slice(0, 90), '#f87171']);
-    if (this.client?.ws && this.client.ws.bufferedAmount > MAX_BUFFERED_BYTES) lines.push(['the link is stalled: frames are dropped, the robot holds', '#f87171']);
-    lines.push([conn === 'session' ? `AHEAD: connected (${s.welcome?.interface ?? 'no robot'})` : `AHEAD: ${conn}`, conn === 'session' ? '#4ade80' : '#f87171']);
-    if (s.cue) lines.push([`${s.cue.state}: ${s.cue.message}`, { idle: '#f87171', recording: '#4ade80', confirm: '#ffb000' }[s.cue.state]]);
+    if (this.client?.finalReason) lines.push([this.client.finalReason.slice(0, 90), RED]);
+    if (this.client?.ws && this.client.ws.bufferedAmount > MAX_BUFFERED_BYTES) lines.push(['the link is stalled: frames are dropped, the robot holds', RED]);
+    lines.push([conn === 'session' ? `AHEAD: connected (${s.welcome?.interface ?? 'no robot'})` : `AHEAD: ${conn}`, conn === 'session' ? '#4ade80' : RED]);
+    if (s.cue) lines.push([`${s.cue.state}: ${s.cue.message}`, { idle: RED, recording: '#4ade80', confirm: '#ffb000' }[s.cue.state]]);
     const i = s.intents;
     if (i.top1) lines.push([`predicted ${i.phase}: ${i.top1} ${(100 * i.prob).toFixed(0)}%`, '#9bd4ff']);
     const c = s.controller[s.controller.length - 1];
@@ -355,14 +357,14 @@ export class XrMode {
     if (this.latency !== null && this.latency > -1 && this.latency < 10) link.push(`robot ${(1000 * this.latency).toFixed(0)} ms`);
     if (this.status.sent.dropped) link.push(`${this.status.sent.dropped} frames dropped`);
     if (link.length) lines.push([link.join(', '), '#9aa3b2']);
-    if (this.status.noHands) lines.push([this.status.noHands, '#f87171']);
-    else if (this.last && this.status.lastFrame && !this.status.lastFrame.tracked) lines.push(['hand not tracked: the robot holds', '#f87171']);
+    if (this.status.noHands) lines.push([this.status.noHands, RED]);
+    else if (this.last && this.status.lastFrame && !this.status.lastFrame.tracked) lines.push(['hand not tracked: the robot holds', RED]);
     if (this.interaction.interfaceName === 'ui') {
       const sel = this.interaction.selected;
       lines.push([`touch ${this.interaction.uiHeld ? 'a slot' : 'an object'}, then the blue button` + (sel.object || sel.slot ? ` (selected ${sel.object || sel.slot})` : '')]);
     }
     const e = s.errors[s.errors.length - 1];
-    if (e) lines.push([`${e.code}: ${e.message}`.slice(0, 90), '#f87171']);
+    if (e) lines.push([`${e.code}: ${e.message}`.slice(0, 90), RED]);
     if (this.replaceSince !== null) lines.push(['keep touching the amber button to place the table again', '#ffb000']);
     this.panel.show(lines);
     this._alert(lines);
@@ -370,7 +372,7 @@ export class XrMode {
 
   /** The most urgent red line of the panel, 0.55 m ahead of the eyes and a little below the gaze. */
   _alert(lines) {
-    const red = lines.find(([, colour]) => colour === '#f87171');
+    const red = lines.find(([, colour]) => colour === RED);
     this.status.alert = red ? red[0] : null;
     this.alert.mesh.visible = Boolean(red) && Boolean(this.viewer);
     if (!red || !this.viewer) return;
