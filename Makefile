@@ -40,6 +40,7 @@ bench: $(STAMP)
 	$(BIN)/python bench/servo.py
 	$(BIN)/python bench/hold.py
 	$(BIN)/python bench/flood.py
+	$(BIN)/python bench/stall.py
 	$(BIN)/python bench/perception.py
 
 # One hour at 90 Hz with the learned model and the simulated arm: RSS and latency over time.

@@ -38,6 +38,7 @@ class Received:
     cues: list[dict[str, Any]] = field(default_factory=list)
     controller: list[dict[str, Any]] = field(default_factory=list)  # controller transitions
     robot: list[dict[str, Any]] = field(default_factory=list)  # robot states
+    load: list[dict[str, Any]] = field(default_factory=list)  # overloaded / recovered (protocol 1.7)
     errors: list[dict[str, Any]] = field(default_factory=list)
     other: list[dict[str, Any]] = field(default_factory=list)
 
@@ -54,7 +55,11 @@ class HeadsetClient:
         auth_token: str | None = None,
         ssl: ssl_module.SSLContext | None = None,
         operator: str | None = None,
+        realtime: bool = False,
     ) -> None:
+        """``realtime``: say so in the hello (``hello.realtime``) only when True: then the service treats
+        this client as a live headset, shedding frames that back up and holding the arm on late ones.
+        This client replays, simulates and tests, so by default every frame it sends is answered."""
         self.url = url
         self.hello = Hello(
             protocol=PROTOCOL_VERSION,
@@ -64,6 +69,7 @@ class HeadsetClient:
             handedness=handedness,
             auth_token=auth_token,
             operator=operator,
+            realtime=None if realtime else False,
         )
         self._ssl = ssl
         self.ws: ClientConnection | None = None
@@ -179,6 +185,8 @@ class HeadsetClient:
             self.received.controller.append(msg)
         elif kind == "robot":
             self.received.robot.append(msg)
+        elif kind == "load":
+            self.received.load.append(msg)
         elif kind == "error":
             self.received.errors.append(msg)
         else:

@@ -63,13 +63,45 @@ class ServerConfig(_Strict):
         default=10.0, gt=0, description="a connection without an accepted hello by then is closed"
     )
     max_pending: int = Field(
-        default=64, ge=1, description="connections without an accepted hello, in all; more get HTTP 503"
+        default=64,
+        ge=1,
+        description="connections without an accepted hello, in all; a newer one evicts the oldest of the "
+        "address with the most",
     )
     max_pending_per_address: int = Field(
-        default=16, ge=1, description="connections without an accepted hello from one address; more get 503"
+        default=16,
+        ge=1,
+        description="connections without an accepted hello from one address; a newer one evicts the oldest",
+    )
+    fragment_timeout_s: float = Field(
+        default=5.0,
+        gt=0,
+        description="a message whose first fragment arrived this long ago and that is still unfinished "
+        "closes its connection (1008); silence between messages is never timed",
+    )
+    max_send_buffer_bytes: int = Field(
+        default=256 * 1024,
+        ge=4096,
+        description="a message to a client whose connection still holds more than this, unsent, is "
+        "dropped and counted (a peer that stops reading never slows the pipeline or the arm)",
     )
     max_clock_jump_s: float = Field(
         default=5.0, gt=0, description="a frame whose t jumps further ahead is refused (timestamp_jump)"
+    )
+    shed_frames: bool = Field(
+        default=True,
+        description="a live controller's frames that back up (a stall, a burst after a Wi-Fi drop): only "
+        "the newest is handled, the others are recorded and counted as shed (docs/protocol.md)",
+    )
+    overload_window_s: float = Field(
+        default=1.0, gt=0, description="the overload rule looks at this much of the newest frames, seconds"
+    )
+    overload_shed_share: float = Field(
+        default=0.25,
+        gt=0,
+        le=1,
+        description="overloaded when this share of a window's frames were shed (or a frame was older "
+        "than controller.hold_after_s); recovered once a window has no late frame and under half this share",
     )
     allowed_origins: list[str] = Field(
         default_factory=list,

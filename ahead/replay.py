@@ -4,6 +4,11 @@ The client messages (frames, events, selections) are sent in their recorded orde
 headset timestamps were, divided by ``speed`` (``speed=0`` sends as fast as the server takes them).
 The server's answers are collected, so a replay can be checked against the intents in the recording:
 the pipeline works on headset timestamps, so the same frames give the same intents at any speed.
+Frames the live session shed (a newer frame had arrived before they were handled,
+``ahead.server.backlog``: a ``/shed`` record after the newest frame's ``/frame`` counts the ``/frame``
+records before it that were shed) are left out, and the replay says
+``hello.realtime: false``, so that the service sheds none of its own: it is given exactly the frames
+the live pipeline ran on.
 """
 
 from __future__ import annotations
@@ -97,6 +102,8 @@ async def replay(
         elif rec.topic in INPUT_TOPICS:
             # Pace by the headset's own clock (publish time), not by when the messages happened to arrive.
             inputs.append((rec.publish_time_ns, rec.topic, rec.data))
+        elif rec.topic == "/shed":  # the frames recorded before the newest one never reached the pipeline
+            _unshed(inputs, rec.data, path)
     if not inputs:
         raise RecordingError(f"{path} holds no frames, events or selections to replay")
     client = HeadsetClient(
@@ -116,6 +123,24 @@ async def replay(
         bar.close()
         await client.wait_for_intents(frames, timeout=10.0 + frames / 200)
     return ReplayResult(len(inputs), frames, time.perf_counter() - start, client.received, recorded_intents)
+
+
+def _unshed(inputs: list[tuple[int, str, dict[str, Any]]], shed: dict[str, Any], path: Path) -> None:
+    """Drop the ``shed["count"]`` frames before the newest input, which is the frame handled instead."""
+    n = int(shed.get("count", 0))
+    run = inputs[-1 - n :]
+    if (
+        n < 1
+        or len(run) != n + 1
+        or any(topic != "/frame" for _, topic, _ in run)
+        or (run[0][2].get("t"), run[-2][2].get("t"), run[-1][2].get("t"))
+        != (shed.get("first_t"), shed.get("last_t"), shed.get("newer_t"))
+    ):
+        raise RecordingError(
+            f"{path}: a /shed record (count {n}, newer_t {shed.get('newer_t')}) does not follow the "
+            "frames it names: the recording was edited or is damaged; replay the original recording"
+        )
+    del inputs[-1 - n : -1]
 
 
 def _without_nulls(data: dict[str, Any]) -> str:

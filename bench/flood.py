@@ -135,8 +135,8 @@ async def run(seconds: float, rate: float, flooders: int, kind: str, record_dir:
         "p99_ms": round(float(np.percentile(warm, 99)), 3),
         "max_ms": round(float(warm.max()), 3),
         "garbage_answered": counters.get("strikes", 0) - strikes_before,
-        "refused_pending": counters.get("refused_pending", 0),
-        "connections_refused_or_closed": counters.get("refused_pending", 0)
+        "evicted_pending": counters.get("evicted_pending", 0),  # over a pending cap: the oldest goes
+        "connections_evicted_or_closed": counters.get("evicted_pending", 0)
         + counters.get("hello_timeouts", 0),
     }
 

@@ -26,7 +26,8 @@ and the default (a missed cycle goes on at the target's velocity), ``--repeats``
     python bench/servo.py [--seconds 10] [--repeats 2] [--out bench/results/servo.json]
 
 Targets: 500 Hz with period jitter p99 under 1 ms (issue 6), also under a full session, with no
-watchdog trips (issue 12); fewer repeated targets and less ripple with extrapolation (issue 24).
+watchdog trips (issue 12); fewer repeated targets and less ripple with extrapolation (issue 24); a
+set-point rate of at least 490 Hz in every session (issue 25).
 """
 
 from __future__ import annotations
@@ -257,6 +258,8 @@ async def session(
             intents = len(service.latencies_ns)
             lat = np.array(service.latencies_ns)[100:] / 1e3
     return {
+        "intent": config.intent["type"],  # the learned model (`ahead`), as served
+        "recording": config.recording.enabled,
         "messages_sent": sent,
         "intents": intents,
         "received": received,
@@ -332,6 +335,11 @@ def main() -> None:
         "driver_set_point_loop": stats(periods),
         "driver_watchdog_trips": driver_trips,
         "session_90hz_learned_model": serving,
+        # issue 25: the set-point rate in every session (learned model, recording on) at least 490 Hz
+        "session_set_point_rates_hz": [r["set_point_loop"]["rate_hz"] for rs in runs.values() for r in rs],
+        "session_rate_at_least_490_hz": all(
+            r["set_point_loop"]["rate_hz"] >= 490.0 for rs in runs.values() for r in rs
+        ),
         "streaming": streaming(runs),
         "baseline_bare_rtde_stream": stats(base),
         "target": "500 Hz, period jitter p99 < 1 ms, alone and in a session; no watchdog trips; fewer "

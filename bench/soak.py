@@ -123,7 +123,7 @@ async def churn(url: str, n: int, batch: int) -> int:
         )
         conns = [c for c in opened if not isinstance(c, BaseException)]
         for c in opened:
-            if isinstance(c, InvalidStatus):  # 503: the server has not released the last batch yet
+            if isinstance(c, InvalidStatus):  # a 503: older servers refused over max_pending
                 refused += 1
             elif isinstance(c, BaseException):
                 raise c
@@ -235,7 +235,8 @@ def summarise(run: dict[str, Any], args: argparse.Namespace) -> dict[str, Any]:
     p99s = [s["p99_ms"] for s in samples[1:] if s["p99_ms"] is not None]
     p50s = [s["p50_ms"] for s in samples[1:] if s["p50_ms"] is not None]
     client = run["client"]
-    lost = client["frames"] - client["intents"]
+    shed = run["counters"].get("frames_shed", 0)  # recorded, not answered: a newer frame had arrived
+    lost = client["frames"] - client["intents"] - shed
     growth = 100.0 * (end - base) / base
     churn = run["churn"]
     return {
@@ -247,6 +248,7 @@ def summarise(run: dict[str, Any], args: argparse.Namespace) -> dict[str, Any]:
         "latency_p99_ms_median_window": round(float(np.median(p99s)), 3) if p99s else None,
         "latency_p99_ms_worst_window": round(max(p99s), 3) if p99s else None,
         "frames": client["frames"],
+        "frames_shed": shed,
         "frames_without_intent": lost,
         "errors": client["errors"],
         "churn_rss_delta_mb": round(churn["rss_after_mb"] - churn["rss_before_mb"], 2),

@@ -11,10 +11,16 @@ server:
   # max_rate_hz: 400          # sustained messages per second per connection
   # max_observers: 4          # browsers / dashboards watching at once
   # hello_timeout_s: 10       # a connection without an accepted hello by then is closed
-  # max_pending: 64           # connections without an accepted hello, in all: more get HTTP 503
-  # max_pending_per_address: 16  # ... and from one address
+  # max_pending: 64           # connections without an accepted hello, in all: a newer one evicts the oldest
+  # max_pending_per_address: 16  # ... and from one address (its own oldest; closed with 1013)
+  # fragment_timeout_s: 5     # a message still unfinished this long after its first frame closes its connection
+  # max_send_buffer_bytes: 262144  # a message to a client that holds more unsent is dropped and counted
   # max_clock_jump_s: 5       # a frame's t further ahead of the previous frame is refused (timestamp_jump)
   # operator_hz: 30           # observers get the operator's head and hand this often (0: never)
+  # shed_frames: true         # frames that back up: only the newest is handled (the rest recorded as shed)
+  # overload_window_s: 1      # the overload rule's window of frames, seconds...
+  # overload_shed_share: 0.25 # ...overloaded (a `load` message) when this share of it was shed, or a frame
+  #                           #   was older than controller.hold_after_s (the arm holds); recovered after a calm window
 window:
   frames: 30             # T (paper III-A.1)
   seconds: 0.5
@@ -29,9 +35,12 @@ intent:
 interface:
   type: headset          # grasps are the headset's events, the robot previews/commits (III-D); the study's: ui | dwell | follow
 robot: null              # none: predict intent only; `--robot sim` (MuJoCo UR10e) adds the controller
+#   physics: thread         # sim, wall clock: step and film in a thread of its own, off the frame path
+#                           #   (MuJoCo frees the GIL); loop: on the event loop, frames wait (for comparison)
 #   video: session.mp4      # sim: film the session (1280x720, 30 frames/s of simulated time); --video FILE
 #   video_size: [1280, 720]  # sim: width, height in pixels (software GL renders one in ~56 ms: the real-time
-#                            #   simulator then slips behind the wall clock; `ahead demo --speed 0` does not)
+#                            #   simulator then slips behind the wall clock; `ahead demo --speed 0` does not;
+#                            #   physics: thread renders on one core, LP_NUM_THREADS=0, unless set)
 #   video_camera: operator   # sim: the operator's eyes across the table; behind | front | top
 controller:              # the preview/commit policy (III-D); distances come from `thresholds`
   latch: 0.65            # a hypothesis is latched above this probability...

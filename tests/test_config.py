@@ -104,7 +104,7 @@ def test_the_default_config_documents_every_key() -> None:
         return re.search(rf"(^|[\s{{,#]){re.escape(key.split('.')[-1])}:", text, flags=re.M) is not None
 
     keys = [*_keys(AheadConfig), *(f"perception.camera.{k}" for k in OpenCvCameraConfig.model_fields)]
-    keys += [f"robot.{k}" for k in ("video", "video_size", "video_camera")]  # the sim's video
+    keys += [f"robot.{k}" for k in ("video", "video_size", "video_camera", "physics")]  # the sim's
     assert SimConfig.model_fields["video_size"].default == (1280, 720)
     missing = [k for k in keys if not documented(k)]
     assert not missing, f"configs/default.yaml does not document {missing}"

@@ -24,6 +24,7 @@ class FrameIn:
     frame: Frame  # as received (validated)
     sample: Sample  # the same frame as the core's numpy sample
     received_ns: int
+    shed: int = 0  # older frames of its backlog that the ingest shed for this one (ahead.server.backlog)
 
 
 @dataclass(frozen=True, slots=True)

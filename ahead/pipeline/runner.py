@@ -4,14 +4,19 @@
     stale               no frame for a while (the service's watchdog): the tracking hold
     change_scene / move_objects
     frame(FrameIn)      resample -> transform -> intent -> controller -> arm; sink: transitions,
-                        then the prediction, then the arm's state when one is due
+                        then the prediction, then the arm's state when one is due (a frame too old
+                        to steer by: the controller holds instead of stepping)
     event / select      the interface's grasp or release -> controller -> the intent model's
                         outcome (the phase's true target) -> session state
 
 Everything for one input runs in the caller's task, under a lock that keeps inputs in order: a frame
 goes from the socket reader through every stage and out of the socket in one turn of the event loop
 (handing it to another task costs a turn per hop, tens of microseconds each, against a 1 ms budget).
-Nothing is dropped: a slow pipeline slows the socket reader, and so the client through TCP.
+The pipeline drops nothing it is given; what it is given is the ingest's choice: when a live
+controller's frames back up, only the newest of them comes here (``ahead.server.backlog``; the others
+are recorded as shed), and events and selects always come, in order. A frame too old to steer by
+(``frame(item, hold=reason)``, ``ahead.server.load``) still gets its intent, but the controller holds
+the arm instead of acting on it.
 
 Input problems are refused at the edge (``ConnectionRules``), so a stage that raises is a bug: the
 pipeline counts it under the stage's name (``errors``), logs it with its traceback, holds the arm and
@@ -121,9 +126,11 @@ class Pipeline:
 
     # ------------------------------------------------------------------ client inputs
 
-    async def frame(self, item: FrameIn) -> None:
+    async def frame(self, item: FrameIn, hold: str | None = None) -> None:
+        """One frame; ``hold``: it is too old to steer by (why): the intent is computed and sent, the
+        controller holds the arm (as for a tracking loss) instead of stepping, until a fresh frame."""
         async with self._lock:
-            await self._guarded(self._frame, item)
+            await self._guarded(self._frame, item, hold)
 
     async def event(self, item: EventIn) -> None:
         async with self._lock:
@@ -166,7 +173,7 @@ class Pipeline:
         self._call(self.intent.name, self.intent.model.set_scene, scene)
         await self._sink(self.sink.send_scene, scene)
 
-    async def _frame(self, item: FrameIn) -> None:
+    async def _frame(self, item: FrameIn, hold: str | None = None) -> None:
         collected = self._call("collect", self.collect.message, item.frame) if self.collect else []
         state = self.state
         window = self._call(self.resample.name, self.resample, item.sample)
@@ -175,13 +182,16 @@ class Pipeline:
         else:
             features = self._call(self.transform.name, self.transform, window, state)
             p = self._call(self.intent.name, self.intent.predict, features, palm_of(window), state)
-        await self._prediction(p, item.received_ns)
+        await self._prediction(p, item.received_ns, hold)
         await self._collected(collected)
 
-    async def _prediction(self, p: Prediction, received_ns: int) -> None:
+    async def _prediction(self, p: Prediction, received_ns: int, hold: str | None = None) -> None:
         arm_state = None
         if self.control is not None and self.arm is not None:
-            transitions = self._call(self.control.name, self.control.prediction, p)
+            if hold is None:
+                transitions = self._call(self.control.name, self.control.prediction, p)
+            else:
+                transitions = self._call(self.control.name, self.control.stale, p.t, hold)
             await self._transitions(transitions)
             arm_state = self._call(self.arm.name, self.arm.frame, p.t, received_ns)
         await self._sink(self.sink.send_prediction, p, received_ns)

@@ -162,7 +162,8 @@ class ControlStage:
         return self.controller.on_interaction(interaction, self.palm)
 
     def stale(self, t: float, reason: str) -> list[Transition]:
-        """No frame for a while (the service's watchdog): the tracking hold, once per stall."""
+        """No frame for a while (the service's watchdog), or a frame too old to steer by (the service's
+        load rule): the tracking hold, once per stall."""
         return self.controller.on_hold(t, reason)
 
     def end(self) -> list[Transition]:

@@ -28,6 +28,7 @@ from ahead.protocol.messages import (
     Gripper,
     Hello,
     Intent,
+    LoadMsg,
     OperatorMsg,
     PerceptionStatus,
     Pose,
@@ -171,6 +172,15 @@ def _examples() -> list[BaseModel]:
             state="hover",
             holding_id=None,
         ),
+        LoadMsg(
+            t=1236.4,
+            overloaded=True,
+            frames=96,
+            shed=71,
+            age_s=0.012,
+            message="the service is overloaded: 71 of the last 96 frames shed (the newest is handled "
+            "first). Check the Wi-Fi (5 GHz, near the router) and the server's CPU",
+        ),
         Error(
             code="invalid_field",
             message="joints: List should have at least 26 items after validation, not 25",
@@ -264,11 +274,35 @@ AHEAD server. The JSON Schema of every message is in [protocol.schema.json](prot
   frame is answered with a `binary_message` error and dropped. `max_message_bytes` counts UTF-8 bytes.
 - Until its `hello` is accepted a connection is *pending*. The server keeps at most
   `server.max_pending` (64) pending connections in all and `server.max_pending_per_address` (16) from
-  one address; beyond either it answers the WebSocket upgrade with HTTP 503. A pending connection is
-  closed `server.hello_timeout_s` (10 s) after it opened, whatever it sent meanwhile.
+  one address. A new connection is never refused for them: over the per-address cap it evicts the
+  oldest pending connection from its own address, over the total cap the oldest one of the address
+  with the most; the evicted connection is closed with WebSocket code 1013 (try again later). So
+  connections that never send `hello` cannot lock a headset out: its connection gets in at once, as
+  long as it sends `hello` as soon as it is open. An address that keeps opening connections only
+  evicts its own: to push out a headset's connection before its hello, it would have to open 16 more
+  from the headset's own address within that round trip (milliseconds), every time. A pending
+  connection is closed `server.hello_timeout_s` (10 s) after it opened, whatever it sent meanwhile.
+- A message may come in fragments (continuation frames), but once its first frame is in, the rest
+  must follow within `server.fragment_timeout_s` (5 s; checked four times per timeout), in at most
+  4096 frames, or the server closes the connection with code 1008 (1009 for too many frames); a
+  controller's session then ends as on a disconnect. Silence between messages is never timed: an
+  observer may send nothing for hours.
 - A pending connection or an observer that sends something refused waits before its next message is
   read: 0.05 s after the first refusal, doubling up to 1 s. The controller's messages are never
-  delayed: a flood on other connections does not slow its frames.
+  delayed: a flood on other connections does not slow its frames. While such a connection waits, the
+  server stops reading its socket once more than 16 of its messages are queued, and its keepalive
+  pongs then wait behind them: an observer that keeps sending refused messages faster than about one
+  a second is closed by the keepalive, with code 1011 "keepalive ping timeout", 20 to 40 s after it
+  began (a ping every 20 s, 20 s to answer). This is intended: an observer only receives. One that
+  sent a few refused messages (16 or fewer at a time) is only slowed, and stays connected.
+- The server never waits for a client to read. A message to a connection that still holds more than
+  `server.max_send_buffer_bytes` (256 KiB) that the kernel has not taken (the socket's own buffer
+  comes on top) is dropped, not queued, and counted (the service's `sends_dropped` for the
+  controller, `observer_sends_dropped` for the others). The pipeline and the robot go on as if it had
+  been sent: a headset that stops reading slows neither its own frames nor the arm nor the staleness
+  hold. A client that falls that far behind misses messages: `intent` and `robot` come again with
+  the next frame or period, but a `controller` transition may be lost (the next `robot` message's
+  `state` tells what the arm does).
 - Per-message compression is off (it costs latency on every frame).
 
 ## Session flow
@@ -278,7 +312,8 @@ AHEAD server. The JSON Schema of every message is in [protocol.schema.json](prot
 2. The server answers `welcome` (protocol version, session id, role, window, limits) and `scene`.
 3. A **controller** streams `frame` messages at its tracking rate (30-120 Hz; 60 Hz nominal) and sends
    `event` (grasp, release, slot_entry) and `select` messages as they happen. For every frame the server
-   sends one `intent`. With a robot configured, `controller` and `robot` messages follow as they occur.
+   handles it sends one `intent`; when frames back up, only the newest is handled (see "Load" below).
+   With a robot configured, `controller` and `robot` messages follow as they occur.
    The `intent`'s `t` is the answered frame's, so a client sees a stalled link (or a busy server) in
    it whatever its socket buffers hold: the browser client writes only a probe frame every 0.25 s
    while its newest frame is over 0.5 s ahead of the newest answer (docs/client.md "A stalled link").
@@ -291,8 +326,39 @@ AHEAD server. The JSON Schema of every message is in [protocol.schema.json](prot
 `hello.protocol` is `"MAJOR.MINOR"`. The server speaks `{PROTOCOL_VERSION}`. A different major version is
 refused with a fatal `unsupported_version` error. A newer minor version of the same major is accepted;
 minor versions only add optional fields and new server messages (1.5: `operator`, to observers only;
-1.6: `scene.perception`, the camera's state), and the server's `welcome.protocol` tells which it speaks.
-A client ignores a message type it does not know.
+1.6: `scene.perception`, the camera's state; 1.7: `hello.realtime`, `welcome.shed_frames` and `load`),
+and the server's `welcome.protocol` tells which it speaks. A client ignores a message type it does not
+know.
+
+## Load: fresh frames first
+
+A live controller (one whose hello leaves `realtime` out) is served its newest hand first:
+
+- **Shedding.** When frames back up in the connection (a stalled server, a slow stage, a burst after a
+  Wi-Fi drop), the server reads everything already queued and runs the pipeline on the newest frame
+  only. A frame is *shed* when another frame arrived behind it before the server got to it, with no
+  `event` or `select` between them. Events and selects are never shed and keep their order with the
+  frames: the newest frame before an event is handled before the event. A shed frame gets no
+  `intent`; it is still recorded as received, marked as shed (docs/data.md). So after a stall of any
+  length the next answer is for a fresh hand, not for the first of the queued ones (after a backlog
+  longer than `window.max_gap_s`, 0.3 s, that answer is not ready, `hold_reason: "gap"`, until the
+  window has refilled: shed frames reach no stage of the model). Shedding is by
+  arrival, not by headset time: a replay, which must give the same intents at any speed, sends
+  `hello.realtime: false` (then every frame is answered) and leaves out the frames the recorded session
+  shed (`ahead replay` does). `server.shed_frames: false` turns shedding off for every session;
+  `welcome.shed_frames` says whether this session sheds.
+- **Late frames hold the arm.** A frame's age is estimated from its arrival: its lag (the server's clock
+  at arrival minus the frame's `t`) above the least lag of the session so far (the clock offset and
+  the fastest trip; it may creep up by 100 ppm for clock drift), plus the time since it arrived. A
+  frame older than `controller.hold_after_s` (0.1 s) when it is handled still gets its `intent`, but
+  the robot holds (a `controller` `hold` whose reason says how late) until a fresh frame resumes it.
+  The server never compares the clocks themselves, only lag with lag. With `hello.realtime: false`
+  no frame is judged by its age.
+- **Overload.** The session is *overloaded* while, over the last `server.overload_window_s` (1 s) of
+  frames, at least `server.overload_shed_share` (25 %) of at least 10 frames were shed, or a frame was
+  late as above. The controller and the observers then get a `load` message with `overloaded: true`
+  and a `message` to show the operator; once the window holds no late frame and under half that share
+  of shed ones, a `load` with `overloaded: false` says it recovered.
 
 ## Units and frames
 
@@ -357,6 +423,7 @@ target the robot goes to, `execute` on the selected object grasps it (as a `gras
 {_section(RobotMsg, ex, "Robot")}
 {_section(Gripper, ex)}
 {_section(OperatorMsg, ex, "Operator")}
+{_section(LoadMsg, ex, "Load")}
 {_section(Error, ex)}
 ## Data collection (`ahead collect`)
 

@@ -25,9 +25,11 @@ from ahead.core.adapt import OPERATOR_NAME
 # 1.4 added hello.operator (the intent model adapts to each operator, issue 22).
 # 1.5 added the `operator` message (the operator's head and hand, to observers only, issue 23).
 # 1.6 added scene.perception (the camera's state: a failure untracks every object and says why, issue 26).
-PROTOCOL_VERSION = "1.6"
+# 1.7 added hello.realtime, welcome.shed_frames and the `load` message (frames that back up are shed,
+# old ones hold the arm, and an overload is reported; issue 25).
+PROTOCOL_VERSION = "1.7"
 PROTOCOL_MAJOR = 1
-PROTOCOL_MINOR = 6
+PROTOCOL_MINOR = 7
 
 # Bounds that no real headset produces: a value outside them is a bug on the client, not motion.
 MAX_ABS_POSITION_M = 10.0
@@ -112,6 +114,13 @@ class Hello(_ClientMessage):
         "the session only. Letters, digits and `_ . -`, at most 64 characters (it names a file on the "
         "server); ignored for an observer (since 1.4)",
         examples=["alice"],
+    )
+    realtime: bool | None = Field(
+        default=None,
+        description="false: this client does not stream live (a replay of a recording, a simulation at "
+        "its own pace): every frame is answered however late it is read, and no frame is judged by its "
+        "age. Left out or true: a live headset, whose frames that back up are shed (only the newest is "
+        "answered) and whose late frames hold the arm (see `load`); ignored for an observer (since 1.7)",
     )
 
 
@@ -208,6 +217,12 @@ class Welcome(_Message):
     )
     dwell: DwellSpec | None = Field(
         default=None, description="the dwell rule, with the dwell interface (since 1.3)"
+    )
+    shed_frames: bool = Field(
+        default=False,
+        description="true: frames that back up (a stall, a burst after a Wi-Fi drop) are shed, only the "
+        "newest of them is answered; false: every frame is answered (`hello.realtime: false`, or "
+        "`server.shed_frames: false`) (since 1.7)",
     )
 
 
@@ -357,6 +372,28 @@ class OperatorMsg(_Message):
     handedness: Literal["left", "right"] = Field(description="the controller's `hello.handedness`")
 
 
+class LoadMsg(_Message):
+    """The service is overloaded, or has recovered (since 1.7); to the controller and the observers.
+
+    Overloaded: over the last `server.overload_window_s` (1 s) of frames, at least
+    `server.overload_shed_share` (25 %) of them were shed, or a frame was older than
+    `controller.hold_after_s` when it was handled (the arm then holds until a fresh frame). Recovered:
+    once the window holds no late frame and under half that share of shed ones. Show `message` to the
+    operator while overloaded."""
+
+    type: Literal["load"] = "load"
+    t: float = Field(description="headset time of the newest frame handled")
+    overloaded: bool = Field(description="true: overloaded from now on; false: recovered")
+    frames: int = Field(ge=0, description="frames received over the window")
+    shed: int = Field(ge=0, description="of those, frames shed (a newer frame had arrived before them)")
+    age_s: float = Field(
+        ge=0,
+        description="the newest frame's age when it was handled, seconds: its arrival lag above the "
+        "session's least, plus its time in the service",
+    )
+    message: str = Field(description="what happened, to show the operator")
+
+
 class Error(_Message):
     """A refused message. Unless ``fatal``, the message is dropped and the connection stays open."""
 
@@ -369,6 +406,6 @@ class Error(_Message):
 
 
 ServerMessage = Annotated[
-    Welcome | SceneMsg | Cue | Intent | ControllerMsg | RobotMsg | OperatorMsg | Error,
+    Welcome | SceneMsg | Cue | Intent | ControllerMsg | RobotMsg | OperatorMsg | LoadMsg | Error,
     Field(discriminator="type"),
 ]

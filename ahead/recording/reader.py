@@ -11,6 +11,7 @@ in full; the cut record is dropped and reading stops cleanly before it.
 
 from __future__ import annotations
 
+import dataclasses
 import io
 import json
 import os
@@ -78,6 +79,13 @@ class RecordingSummary:
     metadata: dict[str, dict[str, str]] = field(default_factory=dict)  # record name -> key/values
     errors: dict[str, int] = field(default_factory=dict)  # /error messages per code
     failures: list[str] = field(default_factory=list)  # the messages of fatal internal errors
+    load: list[tuple[float, bool, str]] = field(default_factory=list)  # /load: (t, overloaded, message)
+    shed_frames: int = 0  # frames recorded as received but never handled: a newer one had arrived (/shed)
+
+    @property
+    def overloads(self) -> int:
+        """Times the session became overloaded (/load messages with ``overloaded``)."""
+        return sum(over for _, over, _ in self.load)
 
 
 # -- public API -------------------------------------------------------------------------------------
@@ -125,6 +133,15 @@ def summarize(path: str | Path) -> RecordingSummary:
             summary.errors[code] = summary.errors.get(code, 0) + 1
             if code == "internal_error":
                 summary.failures.append(str(m.data.get("message", "")))
+    if summary.topics.get("/shed"):  # one record per run of shed frames, with its count
+        shed = sum(int(m.data.get("count", 0)) for m in read_messages(p, ["/shed"]))
+        summary = dataclasses.replace(summary, shed_frames=shed)
+    if summary.topics.get("/load"):
+        for m in read_messages(p, ["/load"]):
+            d = m.data
+            summary.load.append(
+                (float(d.get("t", 0.0)), bool(d.get("overloaded")), str(d.get("message", "")))
+            )
     return summary
 
 
@@ -155,6 +172,17 @@ def format_summary(s: RecordingSummary) -> str:
             lines.append(f"  {topic:<{width}}  {schema:<{swidth}}  {count:>{cwidth}} msgs{rate}")
     else:
         lines.append("Topics     (none)")
+    if s.shed_frames:
+        frames = s.topics.get("/frame", 0)
+        share = f" ({100 * s.shed_frames / frames:.1f} %)" if frames else ""
+        lines.append(
+            f"Shed       {s.shed_frames} of {frames} frames{share}: recorded, not handled, since a newer "
+            "frame had arrived (/shed counts them)"
+        )
+    if s.load:
+        lines.append(f"Load       overloaded {s.overloads} time{'s' if s.overloads != 1 else ''}")
+        for t, over, text in s.load[-6:]:
+            lines.append(f"  t={t:.3f}  {'OVERLOADED' if over else 'recovered '}  {text}")
     if s.errors:
         lines.append("Errors")
         for code in sorted(s.errors):

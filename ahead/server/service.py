@@ -17,11 +17,10 @@ import uuid
 from collections.abc import Mapping
 from datetime import UTC, datetime
 from pathlib import Path
-from typing import TYPE_CHECKING, Any, Final
+from typing import TYPE_CHECKING, Final
 
 from pydantic import BaseModel
 from websockets.asyncio.server import Server, ServerConnection
-from websockets.exceptions import ConnectionClosed
 
 from ahead import __version__
 from ahead.config import AheadConfig, ServerConfig
@@ -52,8 +51,11 @@ from ahead.protocol.messages import (
 )
 from ahead.recording import Recorder
 from ahead.scene_io import load_scene
+from ahead.server import sending
+from ahead.server.backlog import sheds
 from ahead.server.host import Session
-from ahead.server.wire import arm_to_msg, prediction_to_msg, transition_to_msg
+from ahead.server.load import LoadChange, LoadMonitor
+from ahead.server.wire import arm_to_msg, load_to_msg, prediction_to_msg, transition_to_msg
 
 if TYPE_CHECKING:
     from ahead.perception.runtime import Perception
@@ -112,6 +114,7 @@ class Service:
         self.observers: set[ServerConnection] = set()
         self._sessions: dict[str, Session] = {}  # opened and not yet ended
         self._observer_sends: set[asyncio.Future[None]] = set()
+        self._dropping: Session | None = None  # the session whose messages are being dropped, if any
         self._server: Server | None = None
         self._flusher: asyncio.Task[None] | None = None
         # The frame staleness rule: the controller's newest frame (monotonic arrival, headset t); the
@@ -119,6 +122,8 @@ class Service:
         self._watchdog: asyncio.Task[None] | None = None
         self._last_frame: tuple[float, float] | None = None
         self._stalled = False
+        # A live controller's load (ahead.server.load): each frame's age, overloaded or not.
+        self._load: LoadMonitor | None = None
         # Frame-to-output latencies (ns) of the most recent intents, for benchmarks and `inspect`.
         self.latencies_ns = Recent(100_000)
         self.counters = {
@@ -129,6 +134,12 @@ class Service:
             "failed_sessions": 0,
             "operator_sent": 0,
             "scene_follows": 0,
+            # messages dropped, not sent, because the peer was not reading (ahead.server.sending)
+            "sends_dropped": 0,  # to the controller
+            "observer_sends_dropped": 0,  # to observers and to connections without a hello yet
+            "frames_shed": 0,  # by the ingest: a newer frame had arrived (ahead.server.backlog)
+            "late_frames": 0,  # handled while older than controller.hold_after_s: the arm held
+            "overloads": 0,  # times a session became overloaded (a `load` message)
         }
         self._operator_t: float | None = None  # headset time of the last `operator` message
         # The observers' scene follows the arm's own objects (the simulator's boxes): the positions
@@ -312,14 +323,29 @@ class Service:
     def session_id(self) -> str:
         return self.controller.id if self.controller is not None else ""
 
-    def count(self, counter: str) -> None:
-        self.counters[counter] = self.counters.get(counter, 0) + 1
+    def count(self, counter: str, n: int = 1) -> None:
+        self.counters[counter] = self.counters.get(counter, 0) + n
 
     async def frame(self, item: FrameIn) -> None:
         self.counters["frames"] += 1
         self._last_frame, self._stalled = (time.monotonic(), item.frame.t), False
-        await self.pipeline.frame(item)
+        hold = change = None
+        if (load := self._load) is not None:  # a live controller: a frame too old to steer by holds the arm
+            now = time.perf_counter_ns() / 1e9
+            age, change = load.frame(item.frame.t, item.received_ns / 1e9, now, item.shed)
+            hold = load.hold_reason(age)
+            self.counters["late_frames"] += hold is not None
+        await self.pipeline.frame(item, hold)
         self._share_operator(item.frame)
+        if change is not None:
+            await self._load_changed(change)
+
+    async def _load_changed(self, change: LoadChange) -> None:
+        """Tell the controller and the observers that the session is overloaded, or has recovered."""
+        self.counters["overloads"] += change.overloaded
+        level = logging.WARNING if change.overloaded else logging.INFO
+        log.log(level, "session %s: %s", self.session_id, change.message)
+        await self._publish(load_to_msg(change))
 
     def _share_operator(self, frame: Frame) -> None:
         """The operator's head and hand to the observers' twins, at most ``server.operator_hz`` (headset
@@ -356,6 +382,7 @@ class Service:
 
     def welcome(self, session_id: str, role: str) -> Welcome:
         s = self.config.server
+        controller = self.controller if role == "controller" else None
         return Welcome(
             protocol=PROTOCOL_VERSION,
             server=f"ahead {__version__}",
@@ -369,6 +396,7 @@ class Service:
             mode="collect" if self.collect is not None else "serve",
             interface=self.interface.name if self.robot is not None else None,
             dwell=self._dwell_spec(),
+            shed_frames=controller is not None and sheds(s, controller.hello),
         )
 
     def _dwell_spec(self) -> DwellSpec | None:
@@ -394,11 +422,16 @@ class Service:
                     "robot": self.robot.name if self.robot else "none",
                     "scene": str(self.config.scene or ""),
                     "operator": hello.operator or "",  # since protocol 1.4; older recordings lack it
+                    # since 1.7: whether frames that backed up were shed (each one is on /shed)
+                    "shed_frames": str(sheds(self.config.server, hello)).lower(),
                 },
             )
         session = Session(session_id, hello, connection, recorder)
         self.controller = self._sink_session = session
         self._operator_t = None  # a new headset, a new clock
+        s, live = self.config.server, hello.realtime is not False  # a replay's frames have no age
+        hold_after = self.config.controller.hold_after_s
+        self._load = LoadMonitor(hold_after, s.overload_window_s, s.overload_shed_share) if live else None
         self._sessions[session_id] = session
         self.counters["sessions"] += 1
         # the token is a secret: a recording is shared, replayed and served by `ahead view`
@@ -475,8 +508,8 @@ class Service:
         data = msg.model_dump_json()
         session = self._sink_session
         if session is not None:
-            await _send(session.connection, data)
-        # Latency ends when the intent is handed to the controller's socket.
+            await self._send(session, data)
+        # Latency ends when the intent is handed to the controller's socket (or dropped there).
         self.latencies_ns.append(time.perf_counter_ns() - received_ns)
         self.counters["intents"] += 1
         if session is not None:
@@ -521,22 +554,42 @@ class Service:
         data = message.model_dump_json()
         session = self._sink_session
         if session is not None:
-            await _send(session.connection, data)
+            await self._send(session, data)
             session.record(f"/{message.type}", message)  # type: ignore[attr-defined]
         self.broadcast_observers(data)
 
+    async def _send(self, session: Session, data: str) -> None:
+        """The controller's copy, bounded (``ahead.server.sending``): never waits for the headset. While
+        its connection holds more than ``server.max_send_buffer_bytes`` unsent, messages are dropped and
+        counted (``sends_dropped``); the first drop of each stall is logged."""
+        if await sending.send(session.connection, data, self.config.server.max_send_buffer_bytes):
+            if self._dropping is session:
+                self._dropping = None
+                log.info("session %s: the controller reads again; messages to it are sent again", session.id)
+            return
+        self.counters["sends_dropped"] += 1
+        if self._dropping is not session:
+            self._dropping = session
+            log.warning(
+                "session %s: the controller is not reading (%d bytes unsent, server.max_send_buffer_bytes "
+                "= %d): messages to it are dropped until it catches up; the pipeline and the arm go on",
+                session.id,
+                sending.buffered(session.connection),
+                self.config.server.max_send_buffer_bytes,
+            )
+
     def broadcast_observers(self, data: str) -> None:
+        """Observers are best effort: one that cannot keep up misses messages (``observer_sends_dropped``),
+        never stalls the robot. Each send is a task of its own, bounded as the controller's are."""
+        bound = self.config.server.max_send_buffer_bytes
         for ws in list(self.observers):
-            # Observers are best effort: one that cannot keep up misses messages, never stalls the robot.
-            transport: Any = ws.transport
-            if transport is not None and transport.get_write_buffer_size() > 1 << 20:
+            if sending.buffered(ws) > bound:  # no task for a message that would be dropped anyway
+                self.counters["observer_sends_dropped"] += 1
                 continue
-            task = asyncio.ensure_future(_send(ws, data))
+            task = asyncio.ensure_future(self._send_observer(ws, data, bound))
             self._observer_sends.add(task)
             task.add_done_callback(self._observer_sends.discard)
 
-
-async def _send(ws: ServerConnection, data: str) -> None:
-    """Send, unless the connection is closing: its reader ends the session (nothing else is hidden)."""
-    with contextlib.suppress(ConnectionClosed):
-        await ws.send(data)
+    async def _send_observer(self, ws: ServerConnection, data: str, bound: int) -> None:
+        if not await sending.send(ws, data, bound):  # the buffer grew since the broadcast: dropped
+            self.counters["observer_sends_dropped"] += 1

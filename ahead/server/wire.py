@@ -11,7 +11,8 @@ from ahead.core.frames import Calibration
 from ahead.core.geometry import matrix_to_quat
 from ahead.core.intent import Prediction
 from ahead.motion.arm import ArmState
-from ahead.protocol.messages import ControllerMsg, Gripper, Intent, Pose, RobotMsg
+from ahead.protocol.messages import ControllerMsg, Gripper, Intent, LoadMsg, Pose, RobotMsg
+from ahead.server.load import LoadChange
 
 
 def prediction_to_msg(p: Prediction) -> Intent:
@@ -56,4 +57,15 @@ def arm_to_msg(state: ArmState, t: float, calibration: Calibration) -> RobotMsg:
         gripper=Gripper.model_construct(width_m=state.gripper_width_m, holding=state.gripper_holding),
         state=state.status,
         holding_id=state.holding_id,
+    )
+
+
+def load_to_msg(change: LoadChange) -> LoadMsg:
+    return LoadMsg(
+        t=change.t,
+        overloaded=change.overloaded,
+        frames=change.frames,
+        shed=change.shed,
+        age_s=round(change.age_s, 4),
+        message=change.message,
     )

@@ -12,6 +12,7 @@ from ahead.control.robot_scene import RobotScene
 from ahead.core.scene import Scene
 from ahead.motion.goals import HoldGoal, HoverGoal
 from plugins.ahead_plugins.robot.sim import SimConfig, SimRobot
+from tests.polling import until
 
 pytestmark = pytest.mark.asyncio
 
@@ -51,30 +52,38 @@ async def test_a_hold_mid_move_stops_the_arm_within_3_cm_and_0_15_s(abort: bool)
         await robot.stop()
 
 
-async def test_a_starved_wall_clock_simulator_slips_instead_of_stalling_the_service() -> None:
-    """The event loop blocked for 0.6 s (a busy machine): the simulator must not then run 0.6 s of
-    physics in one go (it did, and each catch-up took longer than the last, up to 7 s stalls), but at
-    most ``max_catch_up_s``, letting simulated time slip."""
+@pytest.mark.parametrize("physics", ["loop", "thread"])
+async def test_a_starved_wall_clock_simulator_slips_instead_of_stalling_the_service(physics: str) -> None:
+    """The simulator starved for 0.6 s (a busy machine: the event loop blocked, with ``physics: loop``;
+    the physics thread kept waiting, with ``thread``): it must not then run 0.6 s of physics in one go
+    (it did, and each catch-up took longer than the last, up to 7 s stalls), but at most
+    ``max_catch_up_s``, letting simulated time slip."""
     import asyncio
     import time
 
-    robot = SimRobot(SimConfig(clock="wall"))
+    robot = SimRobot(SimConfig(clock="wall", physics=physics))
     await robot.start(RobotScene.build(Scene(), load_config(None, {}).calibration.build()))
     try:
         world = robot.sim
-        while world.time < 0.05:  # running  # noqa: ASYNC110 (polls the simulator, no event to wait on)
-            await asyncio.sleep(0.01)
-        before = float(world.time)
-        time.sleep(0.6)  # noqa: ASYNC251 (the point: the whole process busy, no task runs)
-        for _ in range(100):  # until the simulator's task has had its turn (no other task runs)
-            if robot.slipped_s:
-                break
-            await asyncio.sleep(0)
-        ran = float(world.time) - before
+        await until(lambda: world.time >= 0.05, "the simulator running")
+        if physics == "loop":
+            before = float(world.time)
+            time.sleep(0.6)  # noqa: ASYNC251 (the point: the whole process busy, no task runs)
+            for _ in range(100):  # until the simulator's task has had its turn (no other task runs)
+                if robot.slipped_s:
+                    break
+                await asyncio.sleep(0)
+            ran = float(world.time) - before
+        else:
+            # held between two periods for 0.6 s: the next period may catch up one slice, no more
+            slipped = robot.slipped_s  # a busy machine may have slipped already
+            robot.inspect(lambda w: time.sleep(0.6))
+            await until(lambda: robot.slipped_s > slipped, "the physics thread's next period")
+            ran = 0.6 - (robot.slipped_s - slipped)  # of the 0.6 s it missed, what it simulated
         assert ran <= robot.cfg.max_catch_up_s + 3 * robot.dt, f"{ran:.3f} s simulated in one go"
         assert robot.slipped_s > 0.5
-        t0 = float(world.time)
+        t0 = robot.inspect(lambda w: w.time)
         await asyncio.sleep(0.2)
-        assert 0.1 < float(world.time) - t0 < 0.3  # and real time again afterwards
+        assert 0.1 < robot.inspect(lambda w: w.time) - t0 < 0.3  # and real time again afterwards
     finally:
         await robot.stop()

@@ -12,7 +12,7 @@ from typing import Any
 
 import pytest
 from websockets.asyncio.client import connect
-from websockets.exceptions import ConnectionClosed, InvalidStatus
+from websockets.exceptions import ConnectionClosed
 
 from tests.server.test_ingest import frame_json, next_of, open_raw
 
@@ -131,27 +131,29 @@ async def test_unfinished_fragmented_message_is_closed_at_the_hello_deadline(run
     [{"server__max_pending_per_address": 2}, {"server__max_pending": 2}],
     ids=["per_address", "total"],
 )
-async def test_pending_connections_are_capped_and_the_headset_still_gets_in(
+async def test_pending_connections_over_a_cap_evict_the_oldest_and_the_headset_gets_in(
     running_service: Any, caps: dict[str, int]
 ) -> None:
-    async with running_service(server__hello_timeout_s=0.5, **caps) as service:
+    async with running_service(server__hello_timeout_s=5.0, **caps) as service:
         silent = [await connect(service.url) for _ in range(2)]
-        with pytest.raises(InvalidStatus) as refused:
-            await connect(service.url)
-        assert refused.value.response.status_code == 503
-        assert b"max_pending" in refused.value.response.body
-        for ws in silent:  # they time out ...
-            assert (await next_of(ws, "error"))["code"] == "hello_timeout"
-            await closed_code(ws)
-        # ... and the headset gets in; once its hello is accepted it no longer counts as pending
-        headset = await open_raw(service.url)
+        headset = await open_raw(service.url)  # over the cap: admitted, the oldest silent one goes
         assert (await next_of(headset, "welcome"))["role"] == "controller"
-        others = [await open_raw(service.url, role="observer") for _ in range(3)]
-        for ws in others:
-            assert (await next_of(ws, "welcome"))["role"] == "observer"
-            await ws.close()
+        assert await closed_code(silent[0]) == 1013  # try again later
+        assert service.counters["evicted_pending"] == 1
+        # once its hello is accepted a connection no longer counts as pending: no more evictions
+        for _ in range(3):
+            observer = await open_raw(service.url, role="observer")
+            assert (await next_of(observer, "welcome"))["role"] == "observer"
+            await observer.close()
+        assert service.counters["evicted_pending"] == 1
+        await silent[1].send(
+            json.dumps(
+                {"type": "hello", "protocol": "1.0", "client": "t", "tracking_hz": 60, "role": "observer"}
+            )
+        )
+        assert (await next_of(silent[1], "welcome"))["role"] == "observer"  # the other one was kept
         await headset.close()
-        assert service.counters.get("refused_pending") == 1
+        await silent[1].close()
 
 
 async def test_binary_frame_is_refused_and_the_connection_survives(running_service: Any) -> None:

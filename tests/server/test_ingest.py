@@ -302,7 +302,8 @@ async def test_observers_see_the_operator_decimated_and_the_controller_never_doe
     async with running_service() as service:
         observer = await open_raw(service.url, role="observer")
         await next_of(observer, "welcome")
-        controller = await open_raw(service.url, handedness="left")
+        # realtime false: every frame served, not only the newest of a burst (protocol 1.7)
+        controller = await open_raw(service.url, handedness="left", realtime=False)
         await next_of(controller, "scene")
         sent = {}
         for i in range(91):  # 1 s of headset time at 90 Hz, sent as fast as the socket takes it

@@ -45,11 +45,15 @@ async def test_the_observers_scene_follows_the_boxes_the_simulated_arm_carries(
                     scenes.append((time.monotonic(), msg))
 
         watching = asyncio.create_task(watch())
-        world = service.robot.world  # type: ignore[union-attr]
+        sim: Any = service.robot  # the physics thread steps its world: query it through inspect()
         async with HeadsetClient(service.url) as headset:
             await headset.stream([(m.t, m) for m in messages], speed=1.0)
-            await until(lambda: world.object_in_slot(obj, slot), "the simulated box in its slot", timeout=30)
-            at_rest = service.state.calibration.point_to_headset(world.object_pose(obj)[0])
+
+            def in_slot() -> bool:
+                return bool(sim.inspect(lambda w: w.object_in_slot(obj, slot)))
+
+            await until(in_slot, "the simulated box in its slot", timeout=30)
+            at_rest = service.state.calibration.point_to_headset(sim.inspect(lambda w: w.object_pose(obj)[0]))
             await until(
                 lambda: math.dist(position(scenes[-1][1], obj), at_rest) < 0.01,
                 "the observers' scene with the box where the simulator put it",

@@ -18,6 +18,7 @@ export function makeState(twin) {
     cue: null,
     errors: [],
     perception: null,
+    load: null, // the latest `load` message (protocol 1.7): overloaded or recovered, and why
     canvas: twin.renderer.domElement,
     twin,
     sceneGraph: () => twin.sceneGraph(),
@@ -27,7 +28,7 @@ export function makeState(twin) {
 /** Reset what a source fills in (a replay seeking backwards starts over). */
 export function resetState(state) {
   const fresh = makeState(state.twin);
-  for (const k of ['scene', 'robot', 'intents', 'controller', 'cue', 'errors', 'perception']) state[k] = fresh[k];
+  for (const k of ['scene', 'robot', 'intents', 'controller', 'cue', 'errors', 'perception', 'load']) state[k] = fresh[k];
 }
 
 /**
@@ -92,6 +93,11 @@ export function bind(source, state, twin, ui = {}) {
     twin.setCue(m);
     changed();
   });
+  // the service is overloaded (frames shed or late: the robot may hold), or has recovered (protocol 1.7)
+  source.on('load', (m) => {
+    state.load = { t: m.t, overloaded: m.overloaded, message: m.message, shed: m.shed, frames: m.frames, age_s: m.age_s };
+    changed();
+  });
   source.on('error', (m) => {
     state.errors.push(m);
     changed();
@@ -102,4 +108,10 @@ export function bind(source, state, twin, ui = {}) {
 export function transitionText(m) {
   const what = m.target_id ? ` ${m.target_id}` : m.candidates ? ` {${m.candidates.join(', ')}}` : '';
   return `${m.t.toFixed(2)}  ${m.phase}: ${m.previous ?? 'idle'} \u2192 ${m.state}${what}  ${m.reason}`;
+}
+
+/** The XR panel's line for an overloaded service (a `load` message, protocol 1.7): its message is long. */
+export function loadLine(load) {
+  const holds = load.message.includes('robot holds') ? ': frames late, the robot holds' : '';
+  return `the server is overloaded${holds} (${load.shed} of ${load.frames} frames shed)`;
 }

@@ -34,6 +34,10 @@ function hud() {
   const p = state.perception;
   $('camera').textContent = p ? (p.ok ? `tracking${p.failures ? ` (${p.failures} failures so far)` : ''}` : `not tracking: ${p.reason}`) : '-';
   $('camera').className = p && !p.ok ? 'bad' : '';
+  // the service's load (protocol 1.7): '-' until it first reports; overloaded says why, in red
+  const l = state.load;
+  $('load').textContent = l ? (l.overloaded ? l.message : 'ok (recovered)') : '-';
+  $('load').className = l?.overloaded ? 'bad' : '';
   const e = state.errors[state.errors.length - 1];
   $('error').textContent = e ? `${e.code}: ${e.message}` : '';
 }

@@ -2,8 +2,8 @@
 // dispatch by message type, reconnect with back-off after a dropped socket.
 import { Emitter } from './emitter.js';
 export const VERSION = '0.1.0';
-export const PROTOCOL = '1.6';
-const TYPES = ['welcome', 'scene', 'intent', 'controller', 'robot', 'operator', 'cue', 'error'];
+export const PROTOCOL = '1.7';
+const TYPES = ['welcome', 'scene', 'intent', 'controller', 'robot', 'operator', 'cue', 'load', 'error'];
 // Fatal errors that a retry cannot fix: stop reconnecting and show them.
 const FINAL = new Set(['unsupported_version', 'auth_failed']);
 // `controller_busy` is final for a client that never had a session (a second headset: it would retry
@@ -15,7 +15,8 @@ export const BUSY_GRACE_MS = 45000;
 export const MAX_BUFFERED_BYTES = 16384; // about ten frames
 // bufferedAmount alone misses most stalls: Chromium gives a WebSocket's TCP socket a send buffer of
 // about 4 MB (measured here, tests/web/test_xr.py), some 40 s of frames, before bufferedAmount grows.
-// The service answers every frame with an `intent` for its t, so the newest answered t says how far
+// The service answers each frame it handles with an `intent` for its t (of frames that backed up, only
+// the newest: protocol 1.7 sheds the others), so the newest answered t says how far
 // behind the far end is, whatever sits in the buffers: when a frame is STALL_S newer than the newest
 // answer, only one frame per PROBE_S goes out (the probe that shows when the link is back).
 export const STALL_S = 0.5; // the model's window: a hand older than this is history, not intent

@@ -23,6 +23,7 @@ import { Interaction, DwellProgress, Grip, palmDown } from './interaction.js';
 import { rotateVector, unityToXrPosition } from './frames.js';
 import { Cues } from './sounds.js';
 import { TextPanel, ExecuteButton, DwellBar } from './xrpanel.js';
+import { loadLine } from './bind.js';
 
 export const PLACE_HOLD_S = 0.5;
 export const TARGET_HZ = 90;
@@ -437,6 +438,7 @@ export class XrMode {
     if (this.client?.finalReason) lines.push([this.client.finalReason.slice(0, 90), RED]);
     this.status.buffered = this.client?.ws?.bufferedAmount ?? 0;
     if (this.client?.stalled) lines.push(['the link is stalled: frames are dropped, the robot holds', RED]);
+    if (s.load?.overloaded) lines.push([loadLine(s.load), RED]);
     lines.push([conn === 'session' ? `AHEAD: connected (${s.welcome?.interface ?? 'no robot'})` : `AHEAD: ${conn}`, conn === 'session' ? '#4ade80' : RED]);
     if (s.cue) lines.push([`${s.cue.state}: ${s.cue.message}`, { idle: RED, recording: '#4ade80', confirm: AMBER }[s.cue.state]]);
     const i = s.intents;
