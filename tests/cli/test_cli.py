@@ -3,10 +3,8 @@
 from __future__ import annotations
 
 import asyncio
-import os
 import signal
 import subprocess
-import sys
 import time
 from pathlib import Path
 from typing import Any
@@ -19,6 +17,7 @@ from ahead.client import HeadsetClient
 from ahead.protocol.messages import Frame
 from ahead.recording import Recorder, read_messages, summarize
 from tests.polling import wait_until
+from tests.serving import start_serve
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -91,21 +90,7 @@ def test_demo_runs_end_to_end_then_replays(tmp_path: Path, capsys: pytest.Captur
 
 
 def _start_server(tmp_path: Path) -> tuple[subprocess.Popen[str], str]:
-    proc = subprocess.Popen(
-        [sys.executable, "-m", "ahead", "serve", "--port", "0", "--record-dir", str(tmp_path)],
-        stdout=subprocess.PIPE,
-        stderr=subprocess.PIPE,
-        text=True,
-        cwd=ROOT,
-        env={**os.environ, "PYTHONUNBUFFERED": "1"},
-    )
-    assert proc.stdout is not None
-    line = proc.stdout.readline()
-    if "serving on" not in line:
-        proc.kill()
-        _, err = proc.communicate()
-        raise AssertionError(f"server did not start: {line!r} {err}")
-    return proc, line.split("serving on ")[1].split()[0]
+    return start_serve(tmp_path)
 
 
 async def _stream(url: str, frames: list[Frame], seconds: float, then: Any = None) -> None:

@@ -6,10 +6,8 @@ from __future__ import annotations
 
 import asyncio
 import json
-import os
 import signal
 import subprocess
-import sys
 import threading
 import time
 from pathlib import Path
@@ -21,9 +19,9 @@ from websockets.sync.client import connect as sync_connect
 
 from ahead.recording import format_summary, read_messages, summarize
 from ahead.replay import replay
-from tests.conftest import ROOT
 from tests.polling import until
 from tests.server.test_ingest import frame_json
+from tests.serving import start_serve
 
 pytestmark = pytest.mark.asyncio
 
@@ -117,21 +115,7 @@ async def test_a_replay_client_gets_every_frame_answered_and_the_welcome_says_so
 
 
 def _start_service(tmp_path: Path, *flags: str) -> tuple[subprocess.Popen[str], str]:
-    serve = [sys.executable, "-m", "ahead", "serve", "--port", "0", "--intent", "nearest"]
-    proc = subprocess.Popen(
-        [*serve, "--record-dir", str(tmp_path), *flags],
-        stdout=subprocess.PIPE,
-        stderr=subprocess.PIPE,
-        text=True,
-        cwd=ROOT,
-        env={**os.environ, "PYTHONUNBUFFERED": "1"},
-    )
-    assert proc.stdout is not None
-    line = proc.stdout.readline()
-    if "serving on" not in line:
-        proc.kill()
-        raise AssertionError(f"the service did not start: {line!r} {proc.communicate()[1]}")
-    return proc, line.split("serving on ")[1].split()[0]
+    return start_serve(tmp_path, "--intent", "nearest", *flags)
 
 
 async def test_a_frozen_service_answers_fresh_frames_after_it_resumes_not_the_stale_ones(
