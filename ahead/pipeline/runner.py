@@ -129,8 +129,16 @@ class Pipeline:
     async def frame(self, item: FrameIn, hold: str | None = None) -> None:
         """One frame; ``hold``: it is too old to steer by (why): the intent is computed and sent, the
         controller holds the arm (as for a tracking loss) instead of stepping, until a fresh frame."""
+        robot = self.arm.robot if self.arm is not None else None
         async with self._lock:
-            await self._guarded(self._frame, item, hold)
+            if robot is None:
+                await self._guarded(self._frame, item, hold)
+                return
+            robot.frame_path(True)
+            try:
+                await self._guarded(self._frame, item, hold)
+            finally:
+                robot.frame_path(False)
 
     async def event(self, item: EventIn) -> None:
         async with self._lock:

@@ -173,6 +173,11 @@ class RobotPlugin(ABC):
     def new_session(self) -> None:  # noqa: B027 - optional hook
         """A new headset connected: its clock starts afresh."""
 
+    def frame_path(self, busy: bool) -> None:  # noqa: B027 - optional hook
+        """A frame's path through the pipeline begins (True) or ends (False): an arm that computes in a
+        thread beside it (the simulator's physics) may wait meanwhile, so that the frame does not wait
+        for it (Python runs one thread at a time)."""
+
     def object_poses(self) -> Mapping[str, FloatArray]:
         """Where the arm's world has each object now (box centres, robot base frame), for the observers'
         twin; empty for an arm that cannot know (a real one: the camera's job)."""

@@ -26,6 +26,13 @@ Why a thread, and not the event loop or a process (2-core VM shared with other w
   beside the hogs, where the thread kept 125 Hz; filming, the loop's round trip p99 was 0.65 s, the
   thread's 8.6 ms.
 
+* The frame comes first: a period waits while a frame is on its way through the pipeline
+  (``PhysicsThread.frame_path``, at most ``MAX_YIELD_S``). Without it a period's Python took the GIL
+  whenever the frame path let go of it (ONNX Runtime, socket sends) and the frame then waited for the
+  period. bench/pipeline.py ``robot``, quiet (a run before, a run after; each the mean of two 20 s
+  sessions): thread p50 2.86 -> 2.42 ms, p99 4.38 -> 3.50 ms, round trip p99 5.23 -> 4.61 ms; in the
+  same runs the loop's p99 was 3.53 / 3.50 ms and without a robot 3.24 / 3.40 ms.
+
 In the ``headset`` clock none of this runs: the physics follows the frames in line, deterministically.
 """
 
@@ -47,6 +54,9 @@ log = logging.getLogger(__name__)
 
 WARN_EVERY_S = 10.0  # at most one "behind the wall clock" warning this often...
 WARN_SLIP_S = 0.1  # ...and only once this much more simulated time has slipped since the last
+# A period waits while a frame is on its way through the pipeline (``PhysicsThread.frame_path``), at
+# most this long: half a control period at 125 Hz, so a stalled frame path cannot stall the arm.
+MAX_YIELD_S = 0.004
 
 
 @dataclass(frozen=True, slots=True)
@@ -135,6 +145,8 @@ class PhysicsThread:
         self._lock = lock
         self._stopping = threading.Event()
         self._prepared = threading.Event()
+        self._idle = threading.Event()  # clear while a frame is on its way through the pipeline
+        self._idle.set()
         self._thread = threading.Thread(target=self._run, name=name, daemon=True)
         self.error: BaseException | None = None
 
@@ -150,6 +162,16 @@ class PhysicsThread:
         self._stopping.set()
         if self._thread.is_alive() and threading.current_thread() is not self._thread:
             self._thread.join(timeout)
+
+    def frame_path(self, busy: bool) -> None:
+        """A frame's path begins (True) or ends (False). The next period waits until it ends (at most
+        ``MAX_YIELD_S``): the Python of a period (0.4 ms with the GIL held, Ruckig and the IK included)
+        would otherwise run whenever the frame path lets go of the GIL (in ONNX Runtime, in a socket
+        send) and the frame would wait for it to finish. A period under way is not interrupted."""
+        if busy:
+            self._idle.clear()
+        else:
+            self._idle.set()
 
     @property
     def alive(self) -> bool:
@@ -172,6 +194,7 @@ class PhysicsThread:
             finally:
                 self._prepared.set()
             while not self._stopping.is_set():
+                self._idle.wait(MAX_YIELD_S)
                 with self._lock:
                     due = self._period(time.perf_counter())
                 self._stopping.wait(max(0.0, due - time.perf_counter()))

@@ -185,6 +185,10 @@ class SimRobot(RobotPlugin):
         else:
             self._t_offset = None
 
+    def frame_path(self, busy: bool) -> None:
+        if self._physics is not None:  # the physics thread waits for the frame (ahead.sim.stepper)
+            self._physics.frame_path(busy)
+
     def advance(self, t: float) -> None:
         if self.threaded:
             self._check()
