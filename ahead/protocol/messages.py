@@ -386,6 +386,11 @@ class LoadMsg(_Message):
     overloaded: bool = Field(description="true: overloaded from now on; false: recovered")
     frames: int = Field(ge=0, description="frames received over the window")
     shed: int = Field(ge=0, description="of those, frames shed (a newer frame had arrived before them)")
+    late: int = Field(
+        default=0,
+        ge=0,
+        description="of those, frames handled older than `controller.hold_after_s`: the arm held for them",
+    )
     age_s: float = Field(
         ge=0,
         description="the newest frame's age when it was handled, seconds: its arrival lag above the "

@@ -40,6 +40,7 @@ class LoadChange:
     t: float
     frames: int
     shed: int
+    late: int  # handled frames in the window older than hold_after_s (the arm held for them)
     age_s: float
     message: str
 
@@ -127,4 +128,4 @@ class LoadMonitor:
         )
 
     def _change(self, t: float, age: float, message: str) -> LoadChange:
-        return LoadChange(self.overloaded, t, self._frames, self._shed, age, message)
+        return LoadChange(self.overloaded, t, self._frames, self._shed, self._late, age, message)

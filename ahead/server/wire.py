@@ -66,6 +66,7 @@ def load_to_msg(change: LoadChange) -> LoadMsg:
         overloaded=change.overloaded,
         frames=change.frames,
         shed=change.shed,
+        late=change.late,
         age_s=round(change.age_s, 4),
         message=change.message,
     )

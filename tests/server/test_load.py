@@ -55,7 +55,7 @@ def test_a_burst_of_shed_frames_overloads_until_it_has_left_the_window() -> None
     t = 360 / HZ  # a 3 s stall: 269 frames shed for the newest one
     age, change = load.frame(t, OFFSET + t, OFFSET + t + 0.01, shed=269)
     assert change is not None and change.overloaded and load.overloaded
-    assert change.shed == 269 and change.frames >= 270 and age == pytest.approx(0.01)
+    assert change.shed == 269 and change.frames >= 270 and change.late == 0 and age == pytest.approx(0.01)
     assert "269 of the last" in change.message and "robot holds" not in change.message
     changes = []
     for k in range(361, 361 + 200):
@@ -73,7 +73,7 @@ def test_a_late_frame_overloads_and_says_the_robot_holds() -> None:
     t = 30 / HZ
     age, change = load.frame(t, OFFSET + t + 0.3, OFFSET + t + 0.3, shed=0)
     assert age == pytest.approx(0.3, abs=1e-3) and change is not None and change.overloaded
-    assert "0.30 s late" in change.message and "robot holds" in change.message
+    assert "0.30 s late" in change.message and "robot holds" in change.message and change.late == 1
     # fresh again: recovered once the late frame has left the window
     out = [load.frame(k / HZ, OFFSET + k / HZ, OFFSET + k / HZ, shed=0)[1] for k in range(31, 31 + 90)]
     assert [c.overloaded for c in out if c is not None] == [False]

@@ -95,7 +95,7 @@ export function bind(source, state, twin, ui = {}) {
   });
   // the service is overloaded (frames shed or late: the robot may hold), or has recovered (protocol 1.7)
   source.on('load', (m) => {
-    state.load = { t: m.t, overloaded: m.overloaded, message: m.message, shed: m.shed, frames: m.frames, age_s: m.age_s };
+    state.load = { t: m.t, overloaded: m.overloaded, message: m.message, shed: m.shed, late: m.late ?? 0, frames: m.frames, age_s: m.age_s };
     changed();
   });
   source.on('error', (m) => {
@@ -112,6 +112,6 @@ export function transitionText(m) {
 
 /** The XR panel's line for an overloaded service (a `load` message, protocol 1.7): its message is long. */
 export function loadLine(load) {
-  const holds = load.message.includes('robot holds') ? ': frames late, the robot holds' : '';
+  const holds = load.late > 0 ? ': frames late, the robot holds' : '';
   return `the server is overloaded${holds} (${load.shed} of ${load.frames} frames shed)`;
 }

@@ -13,7 +13,7 @@ test('a load message is the state the HUD and the XR panel show, until the next 
   bind(source, state, twin, { changed: () => (changes += 1) });
   assert.equal(state.load, null);
   const message = 'the service is overloaded: frames arrive 0.30 s late (controller.hold_after_s = 0.1 s): the robot holds until fresh frames arrive';
-  source._emit('load', { type: 'load', t: 12.5, overloaded: true, frames: 90, shed: 3, age_s: 0.3, message });
+  source._emit('load', { type: 'load', t: 12.5, overloaded: true, frames: 90, shed: 3, late: 4, age_s: 0.3, message });
   assert.equal(state.load.overloaded, true);
   assert.equal(changes, 1);
   assert.equal(loadLine(state.load), 'the server is overloaded: frames late, the robot holds (3 of 90 frames shed)');
@@ -24,5 +24,5 @@ test('a load message is the state the HUD and the XR panel show, until the next 
 });
 
 test('shedding alone is said without the hold', () => {
-  assert.equal(loadLine({ message: 'the service is overloaded: 40 of the last 90 frames shed', shed: 40, frames: 90 }), 'the server is overloaded (40 of 90 frames shed)');
+  assert.equal(loadLine({ message: 'the service is overloaded: 40 of the last 90 frames shed', shed: 40, late: 0, frames: 90 }), 'the server is overloaded (40 of 90 frames shed)');
 });
