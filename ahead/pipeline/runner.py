@@ -131,14 +131,13 @@ class Pipeline:
         controller holds the arm (as for a tracking loss) instead of stepping, until a fresh frame."""
         robot = self.arm.robot if self.arm is not None else None
         async with self._lock:
-            if robot is None:
-                await self._guarded(self._frame, item, hold)
-                return
-            robot.frame_path(True)
+            if robot is not None:
+                robot.frame_path(True)
             try:
                 await self._guarded(self._frame, item, hold)
             finally:
-                robot.frame_path(False)
+                if robot is not None:
+                    robot.frame_path(False)
 
     async def event(self, item: EventIn) -> None:
         async with self._lock:

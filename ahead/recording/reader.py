@@ -126,23 +126,25 @@ def summarize(path: str | Path) -> RecordingSummary:
     _check_mcap_file(p)
     fast = _summary_from_index(p)
     summary = fast if fast is not None else _summary_by_scan(p)
-    if summary.topics.get("/error"):
-        # What went wrong is worth a read of that topic: errors sent, and the stages that failed.
-        for m in read_messages(p, ["/error"]):
-            code = str(m.data.get("code", "?"))
+    # What went wrong (errors sent, stages that failed) and how the load went (frames shed, overloads)
+    # is worth one read of those topics.
+    wanted = [t for t in ("/error", "/shed", "/load") if summary.topics.get(t)]
+    if not wanted:
+        return summary
+    shed = 0
+    for m in read_messages(p, wanted):
+        d = m.data
+        if m.topic == "/error":
+            code = str(d.get("code", "?"))
             summary.errors[code] = summary.errors.get(code, 0) + 1
             if code == "internal_error":
-                summary.failures.append(str(m.data.get("message", "")))
-    if summary.topics.get("/shed"):  # one record per run of shed frames, with its count
-        shed = sum(int(m.data.get("count", 0)) for m in read_messages(p, ["/shed"]))
-        summary = dataclasses.replace(summary, shed_frames=shed)
-    if summary.topics.get("/load"):
-        for m in read_messages(p, ["/load"]):
-            d = m.data
-            summary.load.append(
-                (float(d.get("t", 0.0)), bool(d.get("overloaded")), str(d.get("message", "")))
-            )
-    return summary
+                summary.failures.append(str(d.get("message", "")))
+        elif m.topic == "/shed":  # one record per run of shed frames, with its count
+            shed += int(d.get("count", 0))
+        else:
+            load = (float(d.get("t", 0.0)), bool(d.get("overloaded")), str(d.get("message", "")))
+            summary.load.append(load)
+    return dataclasses.replace(summary, shed_frames=shed) if shed else summary
 
 
 def format_summary(s: RecordingSummary) -> str:
