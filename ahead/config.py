@@ -53,6 +53,12 @@ class ServerConfig(_Strict):
     tls_key: Path | None = None
     max_message_bytes: int = Field(default=64 * 1024, ge=1024, description="larger messages are refused")
     max_rate_hz: float = Field(default=400.0, gt=0, description="sustained messages/s per connection")
+    rate_burst_s: float = Field(
+        default=5.0,
+        gt=0,
+        description="a connection may send max_rate_hz x rate_burst_s messages at once (2000: what backs "
+        "up over a 20 s Wi-Fi drop at 90 Hz, all shed but the newest); beyond, max_rate_hz on average",
+    )
     max_observers: int = Field(default=4, ge=0)
     operator_hz: float = Field(
         default=30.0,

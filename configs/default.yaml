@@ -9,6 +9,7 @@ server:
   # allowed_origins: []       # browser pages on other origins that may open the WebSocket (scheme://host[:port])
   # max_message_bytes: 65536  # larger messages are refused
   # max_rate_hz: 400          # sustained messages per second per connection
+  # rate_burst_s: 5           # ...with bursts of max_rate_hz x rate_burst_s (a backlog after a Wi-Fi drop)
   # max_observers: 4          # browsers / dashboards watching at once
   # hello_timeout_s: 10       # a connection without an accepted hello by then is closed
   # max_pending: 64           # connections without an accepted hello, in all: a newer one evicts the oldest

@@ -33,7 +33,10 @@ Why these numbers, measured per distance bin: docs/model.md "Near the target".
 from __future__ import annotations
 
 import json
+import math
+from bisect import bisect_right
 from dataclasses import dataclass, field
+from functools import cached_property
 from pathlib import Path
 from typing import Any, Final
 
@@ -41,6 +44,7 @@ import numpy as np
 import numpy.typing as npt
 
 from ahead.core.goal import FEATURES as GOAL_FEATURES
+from ahead.core.goal import LOG_EPS, SPEED_GATE, VELOCITY_FRAMES, WINDOW_S
 from ahead.core.hand import PALM21
 
 FloatArray = npt.NDArray[np.float64]
@@ -127,6 +131,23 @@ class FusionParams:
     @property
     def matrix(self) -> FloatArray:
         return np.asarray(self.weights, dtype=np.float64)
+
+    @cached_property
+    def _arrays(self) -> tuple[FloatArray, FloatArray]:
+        return self.matrix, np.asarray(self.floor, dtype=np.float64)
+
+    def weights_at(self, r: float) -> FloatArray:
+        """The weights (F,) that one window at gate distance ``r`` gets: the hat basis of
+        :func:`gate_basis` times the matrix, plus :func:`floor_ramp` times the floor."""
+        matrix, floor = self._arrays
+        knots = self.knots
+        x = min(max(r, knots[0]), knots[-1])
+        lo = min(max(bisect_right(knots, x) - 1, 0), len(knots) - 2)
+        t = (x - knots[lo]) / (knots[lo + 1] - knots[lo])
+        near, far = self.floor_m
+        ramp = min(max((far - r) / (far - near), 0.0), 1.0)
+        out: FloatArray = (1.0 - t) * matrix[lo] + t * matrix[lo + 1] + ramp * floor
+        return out
 
     def to_dict(self) -> dict[str, Any]:
         return {
@@ -257,6 +278,59 @@ def fused_logits(x: FloatArray, r: npt.ArrayLike, params: FusionParams) -> Float
     return out
 
 
+def window_inputs(
+    probs: npt.ArrayLike,
+    hand: npt.NDArray[np.floating[Any]],
+    head: npt.NDArray[np.floating[Any]],
+    centres: npt.NDArray[np.floating[Any]],
+) -> FloatArray:
+    """:func:`fusion_inputs` (N, F) of one window, from the model's probabilities ``probs`` (N,) over
+    the valid candidates: the numbers of the batched functions (to ~1e-15) with a fifth of their numpy
+    calls. The service computes these for every frame; on the VMs we measured, each numpy call on a
+    few values costs several microseconds after the process slept (issue 25). The batched functions
+    remain the definition: fits and evaluations use them, and a test holds the two together."""
+    frames = hand.shape[-3]
+    # the palm now, at the window's start and VELOCITY_FRAMES intervals ago; the head's last pose
+    pts = np.asarray(hand[(frames - 1, 0, frames - 1 - VELOCITY_FRAMES), PALM21], dtype=np.float64)
+    (nx, ny, nz), (sx, sy, sz), (bx, by, bz) = pts.tolist()
+    ex, ey, ez, rx, ry, rz = np.asarray(head[-1], dtype=np.float64).tolist()
+    c = np.asarray(centres, dtype=np.float64)
+    diff = c[:, None, :] - np.array(((nx, ny, nz), (sx, sy, sz), (ex, ey, ez)))  # (N, 3, 3)
+    dist = np.sqrt(np.einsum("nik,nik->ni", diff, diff))  # to the palm now, at the start, to the eye
+    d = dist[:, 0]
+    d_safe = np.maximum(dist, 1e-6)
+    k = 1.0 / (VELOCITY_FRAMES * WINDOW_S / (frames - 1))
+    vx, vy, vz = (nx - bx) * k, (ny - by) * k, (nz - bz) * k
+    speed = math.sqrt(vx * vx + vy * vy + vz * vz)
+    mx, my, mz = nx - sx, ny - sy, nz - sz
+    step = math.sqrt(mx * mx + my * my + mz * mz)
+    ms, ss = max(step, 1e-6), max(speed, 1e-6)
+    ray_norm = max(math.sqrt(rx * rx + ry * ry + rz * rz), 1e-6)
+    # dot products with the velocity, the window's unit displacement and the head's unit ray
+    dots = np.einsum(
+        "nik,ik->ni",
+        diff[:, (0, 0, 2)],
+        np.array(((vx, vy, vz), (mx / ms, my / ms, mz / ms), (rx / ray_norm, ry / ray_norm, rz / ray_norm))),
+    )
+    out: FloatArray = np.empty((len(c), len(FEATURES)))
+    out[:, 0] = np.log(np.maximum(np.asarray(probs, dtype=np.float64), 1e-12) + MODEL_EPS)
+    out[:, 1] = d
+    out[:, 2] = np.log(d + LOG_EPS)
+    out[:, 3] = dist[:, 1] - d
+    out[:, 4] = dots[:, 0] * (speed / (speed + SPEED_GATE) / ss) / d_safe[:, 0]
+    out[:, 5] = dots[:, 2] / d_safe[:, 2]
+    out[:, 6:9] = diff[:, 0] / d_safe[:, :1]
+    out[:, 9] = dots[:, 1] / d_safe[:, 0] * (step / (step + APPROACH_GATE_M))
+    return out
+
+
+def window_logits(x: FloatArray, params: FusionParams) -> FloatArray:
+    """:func:`fused_logits` (N,) of one window's inputs ``x`` (N, F) of :func:`window_inputs`: the gate
+    at its distance, the floor folded into the same weights, one product."""
+    r = float(x[:, 1].min())
+    return x @ params.weights_at(r)
+
+
 def log_softmax(z: FloatArray, mask: BoolArray) -> FloatArray:
     z = np.where(mask, z, -np.inf)
     m = np.max(z, axis=-1, keepdims=True)
@@ -367,4 +441,6 @@ __all__ = [
     "gate_distance",
     "identity_weights",
     "log_softmax",
+    "window_inputs",
+    "window_logits",
 ]

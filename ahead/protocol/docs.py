@@ -346,7 +346,10 @@ A live controller (one whose hello leaves `realtime` out) is served its newest h
   arrival, not by headset time: a replay, which must give the same intents at any speed, sends
   `hello.realtime: false` (then every frame is answered) and leaves out the frames the recorded session
   shed (`ahead replay` does). `server.shed_frames: false` turns shedding off for every session;
-  `welcome.shed_frames` says whether this session sheds.
+  `welcome.shed_frames` says whether this session sheds. A backlog arrives at once, but the rate limit
+  lets a connection send `max_rate_hz` x `server.rate_burst_s` (400 x 5 = 2000) messages in a burst,
+  so the frames of a stall or a Wi-Fi drop of up to 20 s at 90 Hz are shed, not refused as
+  `rate_limited`.
 - **Late frames hold the arm.** A frame's age is estimated from its arrival: its lag (the server's clock
   at arrival minus the frame's `t`) above the least lag of the session so far (the clock offset and
   the fastest trip; it may creep up by 100 ppm for clock drift), plus the time since it arrived. A

@@ -84,12 +84,15 @@ class ConnectionRules:
         observers_free: Callable[[], int] = lambda: 1,
         max_observers: int = 1,
         max_clock_jump_s: float = 5.0,
+        rate_burst_s: float = 1.0,
     ) -> None:
         self.state = State.AWAITING_HELLO
         self.hello: Hello | None = None
         self._auth_token = auth_token
         self._max_bytes = max_message_bytes
-        self._bucket = TokenBucket(max_rate_hz, burst=max(10.0, max_rate_hz), now=now)
+        # A backlog (a Wi-Fi drop, a stalled service) arrives at once: its frames were sent at the
+        # tracking rate, so the burst covers many seconds of them; the ingest sheds all but the newest.
+        self._bucket = TokenBucket(max_rate_hz, burst=max(10.0, max_rate_hz * rate_burst_s), now=now)
         self._object_ids = object_ids
         self._slot_ids = slot_ids
         self._last_frame_t = -1.0

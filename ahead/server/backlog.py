@@ -31,8 +31,11 @@ quiet path: websockets keeps the frames it has parsed in its ``Assembler``
 (``connection.recv_messages``), which is looked at directly (0.3 us). Inside a backlog, once that
 queue is empty, the kernel is asked (``FIONREAD``, 3.5 us on this VM) whether it holds more for the
 socket: the transport reads at most 256 KB a turn, so a long stall leaves most of its frames there.
-Only then does the ingest yield to the loop (twice, usually) so that the transport reads them. A reader
-task feeding a queue would cost a task switch on every frame instead.
+Only then does the ingest yield to the loop (twice, usually) so that the transport reads them. Over
+TLS the TLS transport also holds ciphertext it has read but not yet decrypted for websockets (it reads
+on while websockets' queue is full), which the kernel's count does not see: that is counted too
+(tested over wss:// with a backlog of 440 kB). A reader task feeding a queue would cost a task switch
+on every frame instead.
 """
 
 from __future__ import annotations
@@ -42,6 +45,7 @@ import asyncio
 import contextlib
 import logging
 from collections import deque
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any, Generic, TypeVar
 
@@ -156,9 +160,14 @@ class Readahead:
             pass
         if self._frames is None:
             log.warning("this websockets has no recv_messages queue to look at: frames are never shed")
-        sock = ws.transport.get_extra_info("socket") if getattr(ws, "transport", None) else None
+        transport = getattr(ws, "transport", None)
+        sock = transport.get_extra_info("socket") if transport is not None else None
         with contextlib.suppress(AttributeError, OSError, ValueError):
             self._fd = sock.fileno() if sock is not None else -1
+        # Over TLS (wss://, what a Quest's page uses) the transport goes on reading ciphertext from the
+        # socket while websockets' queue is full, up to 256 kB that the kernel's count no longer sees;
+        # asyncio's TLS transport says how much (its ``get_read_buffer_size``; a plain one has none).
+        self._tls_pending: Callable[[], int] | None = getattr(transport, "get_read_buffer_size", None)
         self._buf = array.array("i", [0])
         self._busy = False  # the last look found a message queued: inside a backlog
 
@@ -175,15 +184,17 @@ class Readahead:
         return any(f.fin for f in frames)
 
     def unread(self) -> int:
-        """Bytes the kernel holds for the socket that the transport has not read (0 when unknown)."""
+        """Bytes that arrived for the connection and have not reached websockets (0 when unknown): what
+        the kernel holds for the socket and, over TLS, the ciphertext the TLS transport holds."""
+        n = self._tls_pending() if self._tls_pending is not None else 0
         if self._fd < 0 or _FIONREAD is None:
-            return 0
+            return n
         try:
             fcntl.ioctl(self._fd, _FIONREAD, self._buf, True)
         except OSError:  # closed under us
             self._fd = -1
-            return 0
-        return int(self._buf[0])
+            return n
+        return n + int(self._buf[0])
 
     async def more(self) -> bool:
         """True when a whole message is already here (``recv()`` will not wait for it).

@@ -206,6 +206,7 @@ class _Connection:
             auth_token=cfg.auth_token,
             max_message_bytes=cfg.max_message_bytes,
             max_rate_hz=cfg.max_rate_hz,
+            rate_burst_s=cfg.rate_burst_s,
             object_ids=lambda: service.scene.object_ids,
             slot_ids=lambda: service.scene.slot_ids,
             now=time.monotonic(),

@@ -26,7 +26,10 @@ from ahead.core.fusion import (
     gate_distance,
     identity_weights,
     log_softmax,
+    window_inputs,
+    window_logits,
 )
+from ahead.core.goal import goal_features
 
 
 def test_the_gate_basis_interpolates_between_knots_and_sums_to_one() -> None:
@@ -207,3 +210,34 @@ def test_the_shipped_gate_holds_the_model_alone_near_the_candidates() -> None:
         assert np.array_equal(params.matrix[held], identity_weights(params.knots)[held])
         assert params.floor_m == FLOOR_M and np.any(np.asarray(params.floor) != 0)
         assert shipped.about[target]["hold_below_m"] == HOLD_BELOW_M
+
+
+def test_the_frame_paths_single_window_inputs_and_logits_are_the_batched_ones() -> None:
+    # The service computes one window at a time with window_inputs / window_logits; the fit and every
+    # evaluation use the batched functions. They must give the same numbers, including a hand at rest
+    # (no speed, no displacement), a candidate at the palm, a model certain of 0, and the shipped gate.
+    rng = np.random.default_rng(3)
+    gates = [FusionModel.load(Path("weights/fusion.json")).slot, FusionParams.identity()]
+    gates.append(
+        FusionParams.from_matrix(rng.normal(size=(len(KNOTS_M), len(FEATURES))), floor=rng.normal(size=10))
+    )
+    worst = 0.0
+    for trial in range(300):
+        n = int(rng.integers(1, 11))
+        hand = rng.normal(0.0, 0.3, (30, 21, 3)).astype(np.float32)
+        if trial % 5 == 0:
+            hand[:] = hand[0]
+        head = rng.normal(0.0, 1.0, (30, 6)).astype(np.float32)
+        centres = rng.normal(0.0, 0.4, (n, 3)).astype(np.float32)
+        if trial % 7 == 0:
+            centres[0] = hand[-1, 0]
+        probs = rng.dirichlet(np.ones(n))
+        probs[0] = 0.0 if trial % 3 == 0 else probs[0]
+        logp = np.log(np.maximum(probs, 1e-12))
+        batched = fusion_inputs(logp, goal_features(hand, head, centres), endpoint_features(hand, centres))
+        single = window_inputs(probs, hand, head, centres)
+        worst = max(worst, float(np.abs(batched - single).max()))
+        for params in gates:
+            z = fused_logits(batched, gate_distance(batched), params)
+            worst = max(worst, float(np.abs(z - window_logits(single, params)).max()))
+    assert worst < 1e-9

@@ -209,10 +209,10 @@ async def test_newer_minor_version_is_accepted(running_service: Any) -> None:
 
 
 async def test_rate_limit_drops_the_excess_and_keeps_the_connection(running_service: Any) -> None:
-    async with running_service(server__max_rate_hz=20.0) as service:
+    async with running_service(server__max_rate_hz=20.0, server__rate_burst_s=1.0) as service:
         ws = await open_raw(service.url)
         await next_of(ws, "scene")
-        for i in range(60):  # burst allowance is max(10, rate) = 20 messages
+        for i in range(60):  # burst allowance is max(10, rate x burst_s) = 20 messages
             await ws.send(json.dumps(frame_json(1.0 + i / 60)))
         error = await next_of(ws, "error")
         assert error["code"] == "rate_limited"

@@ -7,6 +7,7 @@ from __future__ import annotations
 import asyncio
 import json
 import signal
+import ssl
 import subprocess
 import threading
 import time
@@ -25,13 +26,14 @@ from tests.serving import start_serve
 
 pytestmark = pytest.mark.asyncio
 
+N_BURST = 700  # 440 kB: more than the transport reads at once (256 kB)
 HELLO = {"type": "hello", "protocol": "1.7", "client": "test", "tracking_hz": 90}
 
 
-def _sync_open(url: str, **hello: Any) -> Any:
+def _sync_open(url: str, ssl_context: ssl.SSLContext | None = None, **hello: Any) -> Any:
     """A headset as docs/protocol.md describes it, on a thread of its own: it can write while the
     service's event loop stands still."""
-    ws = sync_connect(url, legacy=True)  # closed by the test, not by a with block
+    ws = sync_connect(url, ssl=ssl_context, legacy=True)  # closed by the test, not by a with block
     ws.send(json.dumps({**HELLO, **hello}))
     kinds = [json.loads(ws.recv(timeout=5))["type"] for _ in range(2)]
     assert kinds == ["welcome", "scene"], kinds
@@ -46,12 +48,29 @@ async def _frozen_while(send: Any) -> None:
     assert not thread.is_alive()
 
 
+@pytest.fixture(params=["ws", "wss"])
+def scheme(request: pytest.FixtureRequest) -> str:
+    """Plain and over TLS: a Quest's browser opens WebXR sockets only over TLS (wss://), where the bytes
+    that back up wait decrypted inside the TLS transport as well as in the kernel."""
+    return str(request.param)
+
+
+def _tls(scheme: str, request: pytest.FixtureRequest) -> tuple[dict[str, str], ssl.SSLContext | None]:
+    """The service's TLS settings and the client's context for ``scheme``."""
+    if scheme == "ws":
+        return {}, None
+    cert, key = request.getfixturevalue("certificate")
+    return {"tls_cert": str(cert), "tls_key": str(key)}, ssl.create_default_context(cafile=str(cert))
+
+
 async def test_a_backlog_is_answered_with_its_newest_frame_and_events_keep_their_order(
-    running_service: Any, scene: Any, tmp_path: Path
+    running_service: Any, scene: Any, tmp_path: Path, scheme: str, request: pytest.FixtureRequest
 ) -> None:
     obj = scene.object_ids[0]
-    async with running_service() as service:
-        ws = await asyncio.to_thread(_sync_open, service.url)
+    tls, context = _tls(scheme, request)
+    async with running_service(**{f"server__{k}": v for k, v in tls.items()}) as service:
+        assert service.url.startswith(f"{scheme}://")
+        ws = await asyncio.to_thread(_sync_open, service.url, context)
         burst = [frame_json(1.0 + k / 90) for k in range(5)]
         burst.append({"type": "event", "t": 1.0 + 4.5 / 90, "kind": "grasp", "object_id": obj})
         burst += [frame_json(1.0 + k / 90) for k in range(5, 10)]
@@ -82,6 +101,58 @@ async def test_a_backlog_is_answered_with_its_newest_frame_and_events_keep_their
     async with running_service(recording__enabled=False) as fresh:
         result = await replay(path, fresh.url, speed=0)
     assert result.frames == 2 and result.compare().identical, result.compare().describe()
+
+
+async def test_a_backlog_larger_than_one_read_is_shed_to_its_newest_frame(
+    running_service: Any, scheme: str, request: pytest.FixtureRequest
+) -> None:
+    """700 frames (440 kB) queued at once: more than the transport reads in one go (256 kB), so the
+    rest waits in the kernel or, over TLS, as ciphertext inside the TLS transport, where the kernel's
+    count does not see it. Either way only the newest frame is answered."""
+    tls, context = _tls(scheme, request)
+    async with running_service(**{f"server__{k}": v for k, v in tls.items()}) as service:
+        ws = await asyncio.to_thread(_sync_open, service.url, context)
+        burst = [json.dumps(frame_json(1.0 + k / 90)) for k in range(N_BURST)]
+        await _frozen_while(lambda: [ws.send(m) for m in burst])
+        await until(
+            lambda: service.counters["frames"] + service.counters["frames_shed"] >= N_BURST, "the burst"
+        )
+        assert (service.counters["frames"], service.counters["frames_shed"]) == (1, N_BURST - 1)
+        await asyncio.to_thread(ws.close)
+
+
+async def test_over_tls_the_ciphertext_the_transport_holds_counts_as_unread(
+    certificate: tuple[Path, Path],
+) -> None:
+    """While websockets' queue is full it pauses reading, but asyncio's TLS transport goes on reading
+    ciphertext from the socket (up to 256 kB), where the kernel's count no longer sees it. A backlog
+    that sits there is still a backlog: ``Readahead.unread`` counts it."""
+    from websockets.asyncio.server import serve
+
+    from ahead.server.backlog import Readahead
+    from ahead.server.tls import server_context
+
+    cert, key = certificate
+    seen: list[tuple[int, int]] = []
+
+    async def handler(ws: Any) -> None:
+        ws.transport.pause_reading()  # what websockets does with a full queue
+        readahead = Readahead(ws)
+        await until(lambda: ws.transport.get_read_buffer_size() > 0, "ciphertext held by the transport")
+        seen.append((readahead.unread(), ws.transport.get_read_buffer_size()))
+        ws.transport.resume_reading()
+        async for _ in ws:  # read what came, so that the client's close is read too
+            pass
+
+    async with serve(handler, "127.0.0.1", 0, ssl=server_context(cert, key)) as server:
+        port = server.sockets[0].getsockname()[1]
+        context = ssl.create_default_context(cafile=str(cert))
+        async with connect(f"wss://127.0.0.1:{port}", ssl=context) as ws:
+            for k in range(20):
+                await ws.send(json.dumps(frame_json(1.0 + k / 90)))
+            await until(lambda: bool(seen), "the server's look")
+    ((unread, held),) = seen
+    assert unread >= held > 0
 
 
 async def test_without_shedding_every_frame_of_a_backlog_is_answered(running_service: Any) -> None:
@@ -119,13 +190,16 @@ def _start_service(tmp_path: Path, *flags: str) -> tuple[subprocess.Popen[str], 
 
 
 async def test_a_frozen_service_answers_fresh_frames_after_it_resumes_not_the_stale_ones(
-    tmp_path: Path,
+    tmp_path: Path, scheme: str, request: pytest.FixtureRequest
 ) -> None:
     """SIGSTOP for a second while a headset streams at 90 Hz, then SIGCONT: at most one frame sent
     during the stall gets an intent, the session stays open and fresh frames are answered again."""
-    proc, url = _start_service(tmp_path)
+    tls, context = _tls(scheme, request)
+    flags = [f"--{k.replace('_', '-')}={v}" for k, v in tls.items()]
+    proc, url = _start_service(tmp_path, *flags)
     try:
-        async with connect(url) as ws:
+        assert url.startswith(f"{scheme}://")
+        async with connect(url, ssl=context) as ws:
             await ws.send(json.dumps(HELLO))
             assert [json.loads(await ws.recv())["type"] for _ in range(2)] == ["welcome", "scene"]
             answered: dict[float, float] = {}  # frame t -> when its intent arrived

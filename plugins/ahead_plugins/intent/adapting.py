@@ -26,15 +26,7 @@ import numpy as np
 import numpy.typing as npt
 
 from ahead.core.adapt import AdaptConfig, Decision, OperatorLog, PhaseTrial, decide, thin
-from ahead.core.fusion import (
-    FusionModel,
-    FusionParams,
-    endpoint_features,
-    fused_logits,
-    fusion_inputs,
-    gate_distance,
-)
-from ahead.core.goal import goal_features
+from ahead.core.fusion import FusionModel, FusionParams, window_inputs, window_logits
 from ahead.core.intent import Phase
 
 log = logging.getLogger("ahead.intent.adapt")
@@ -138,15 +130,13 @@ class Adapter:
         """Fused log-scores over the valid candidates (the model's ``probs``, their ``centres``)."""
         if self._pending:
             self._collect()
-        logp = np.log(np.maximum(probs, 1e-12))
-        x = fusion_inputs(logp, goal_features(hand, head, centres), endpoint_features(hand, centres))
+        x = window_inputs(probs, hand, head, centres)  # fusion_inputs of this one window, fast
         if self.adapt:
             xs = self._buffers[phase.value]
             if len(xs) >= MAX_PHASE_WINDOWS:
                 del xs[0]
             xs.append(x.astype(np.float32))
-        z: npt.NDArray[np.float64] = fused_logits(x, gate_distance(x), self.serving[phase.value])
-        return z
+        return window_logits(x, self.serving[phase.value])
 
     # ------------------------------------------------------------------ per trial
 
