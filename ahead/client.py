@@ -56,10 +56,13 @@ class HeadsetClient:
         ssl: ssl_module.SSLContext | None = None,
         operator: str | None = None,
         realtime: bool = False,
+        on_message: Callable[[dict[str, Any]], None] | None = None,
     ) -> None:
         """``realtime``: say so in the hello (``hello.realtime``) only when True: then the service treats
         this client as a live headset, shedding frames that back up and holding the arm on late ones.
-        This client replays, simulates and tests, so by default every frame it sends is answered."""
+        This client replays, simulates and tests, so by default every frame it sends is answered.
+        ``on_message``: called with each server message (decoded JSON) as it arrives, after it is kept
+        in ``received``: to act on an intent at once, or to time it."""
         self.url = url
         self.hello = Hello(
             protocol=PROTOCOL_VERSION,
@@ -72,6 +75,7 @@ class HeadsetClient:
             realtime=None if realtime else False,
         )
         self._ssl = ssl
+        self._on_message = on_message
         self.ws: ClientConnection | None = None
         self.received = Received()
         self._reader: asyncio.Task[None] | None = None
@@ -191,4 +195,6 @@ class HeadsetClient:
             self.received.errors.append(msg)
         else:
             self.received.other.append(msg)
+        if self._on_message is not None:
+            self._on_message(msg)
         self._arrived.set()

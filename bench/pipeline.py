@@ -87,16 +87,16 @@ async def client_main(url: str, rate: float, seconds: float, events: bool, opera
 
     arrived: list[float] = []
 
-    class Timed(HeadsetClient):
-        def _dispatch(self, msg: dict[str, Any]) -> None:
-            if msg.get("type") == "intent":
-                arrived.append(time.perf_counter())
-            super()._dispatch(msg)
+    def timed(msg: dict[str, Any]) -> None:
+        if msg.get("type") == "intent":
+            arrived.append(time.perf_counter())
 
     messages = frames_at(rate, seconds, events)
     payloads = [(isinstance(m, Frame), m.model_dump_json(exclude_none=True)) for m in messages]
     sent_at: list[float] = []
-    async with Timed(url, client="bench", tracking_hz=rate, operator=operator) as client:
+    async with HeadsetClient(
+        url, client="bench", tracking_hz=rate, operator=operator, on_message=timed
+    ) as client:
         start = time.perf_counter()
         for is_frame, p in payloads:
             if is_frame:

@@ -33,6 +33,13 @@ Why a thread, and not the event loop or a process (2-core VM shared with other w
   sessions): thread p50 2.86 -> 2.42 ms, p99 4.38 -> 3.50 ms, round trip p99 5.23 -> 4.61 ms; in the
   same runs the loop's p99 was 3.53 / 3.50 ms and without a robot 3.24 / 3.40 ms.
 
+* What is left: a frame that arrives while a period's Python runs (0.9 ms of each 8 ms period with the
+  GIL held: the motion layer's tick 0.4 ms, the snapshot 0.2 ms) waits for it. Quiet, the thread's
+  frame path p99 was 0.6-0.9 ms above the same session without a robot in three alternated runs
+  (p50 equal). Tried and not kept, each alternated with the code before it in the same runs: letting
+  a period under way wait for the frame between its parts, and a 0.5 ms GIL switch interval; neither
+  moved the p99 beyond the run-to-run spread.
+
 In the ``headset`` clock none of this runs: the physics follows the frames in line, deterministically.
 """
 

@@ -87,12 +87,17 @@ async def test_welcome_names_the_interface_and_the_dwell_rule(
 async def test_every_frame_gets_an_intent_and_the_nearest_wins(
     running_service: Any, trial_messages: Any
 ) -> None:
-    async with running_service() as service, HeadsetClient(service.url) as client:
+    seen: list[str] = []  # every message, in order, as the client's on_message saw it arrive
+    async with (
+        running_service() as service,
+        HeadsetClient(service.url, on_message=lambda m: seen.append(m["type"])) as client,
+    ):
         await client.send_all(trial_messages)
         frames = [m for m in trial_messages if isinstance(m, Frame)]
         await client.wait_for_intents(len(frames))
     intents = client.received.intents
     assert [i["t"] for i in intents] == [f.t for f in frames]
+    assert seen[:2] == ["welcome", "scene"] and seen.count("intent") == len(frames)
     assert intents[0]["ready"] is False and intents[0]["hold_reason"] == "warming_up"
     ready = [i for i in intents if i["ready"]]
     assert len(ready) > len(frames) - 40
