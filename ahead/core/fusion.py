@@ -285,10 +285,12 @@ def window_inputs(
     centres: npt.NDArray[np.floating[Any]],
 ) -> FloatArray:
     """:func:`fusion_inputs` (N, F) of one window, from the model's probabilities ``probs`` (N,) over
-    the valid candidates: the numbers of the batched functions (to ~1e-15) with a fifth of their numpy
-    calls. The service computes these for every frame; on the VMs we measured, each numpy call on a
-    few values costs several microseconds after the process slept (issue 25). The batched functions
-    remain the definition: fits and evaluations use them, and a test holds the two together."""
+    the valid candidates: the numbers of the batched functions (to ~1e-15) in a third of their time
+    (half the numpy calls, the per-window scalars in plain floats: 70 against 200 us warm, 0.17 against
+    0.53 ms in the service). The service computes these for every frame; on the VMs we measured, each
+    numpy call on a few values costs several microseconds after the process slept (issue 25). The
+    batched functions remain the definition: fits and evaluations use them, and a test holds the two
+    together."""
     frames = hand.shape[-3]
     # the palm now, at the window's start and VELOCITY_FRAMES intervals ago; the head's last pose
     pts = np.asarray(hand[(frames - 1, 0, frames - 1 - VELOCITY_FRAMES), PALM21], dtype=np.float64)

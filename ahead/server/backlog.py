@@ -34,8 +34,8 @@ socket: the transport reads at most 256 KB a turn, so a long stall leaves most o
 Only then does the ingest yield to the loop (twice, usually) so that the transport reads them. Over
 TLS the TLS transport also holds ciphertext it has read but not yet decrypted for websockets (it reads
 on while websockets' queue is full), which the kernel's count does not see: that is counted too
-(tested over wss:// with a backlog of 440 kB). A reader task feeding a queue would cost a task switch
-on every frame instead.
+(tested on a paused TLS transport holding ciphertext; shedding itself is tested over ws:// and
+wss://). A reader task feeding a queue would cost a task switch on every frame instead.
 """
 
 from __future__ import annotations
