@@ -51,7 +51,7 @@ async def _frozen_while(send: Any) -> None:
 @pytest.fixture(params=["ws", "wss"])
 def scheme(request: pytest.FixtureRequest) -> str:
     """Plain and over TLS: a Quest's browser opens WebXR sockets only over TLS (wss://), where the bytes
-    that back up wait decrypted inside the TLS transport as well as in the kernel."""
+    that back up also wait, still encrypted, inside the TLS transport."""
     return str(request.param)
 
 
@@ -107,8 +107,8 @@ async def test_a_backlog_larger_than_one_read_is_shed_to_its_newest_frame(
     running_service: Any, scheme: str, request: pytest.FixtureRequest
 ) -> None:
     """700 frames (440 kB) queued at once: more than the transport reads in one go (256 kB), so the
-    rest waits in the kernel or, over TLS, as ciphertext inside the TLS transport, where the kernel's
-    count does not see it. Either way only the newest frame is answered."""
+    ingest has to look past websockets' queue; and more than the rate limit's old burst (400 messages,
+    ``server.rate_burst_s`` of 1 s), which refused the newest of them. All but the newest are shed."""
     tls, context = _tls(scheme, request)
     async with running_service(**{f"server__{k}": v for k, v in tls.items()}) as service:
         ws = await asyncio.to_thread(_sync_open, service.url, context)
