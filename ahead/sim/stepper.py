@@ -36,9 +36,11 @@ Why a thread, and not the event loop or a process (2-core VM shared with other w
 * What is left: a frame that arrives while a period's Python runs (0.9 ms of each 8 ms period with the
   GIL held: the motion layer's tick 0.4 ms, the snapshot 0.2 ms) waits for it. Quiet, the thread's
   frame path p99 was 0.6-0.9 ms above the same session without a robot in three alternated runs
-  (p50 equal). Tried and not kept, each alternated with the code before it in the same runs: letting
-  a period under way wait for the frame between its parts, and a 0.5 ms GIL switch interval; neither
-  moved the p99 beyond the run-to-run spread.
+  (p50 equal), and level with it in five later ones (2.92-3.09 ms against 2.97-3.40 ms), when the VM
+  ran faster. Tried and not kept, each alternated with the code before it in the same runs: letting
+  a period under way wait for the frame between its parts, a 0.5 ms GIL switch interval, and raising
+  the frame signal when the message arrives instead of when the pipeline takes it; none moved the
+  p99 beyond the run-to-run spread.
 
 In the ``headset`` clock none of this runs: the physics follows the frames in line, deterministically.
 """
