@@ -278,7 +278,7 @@ def fused_logits(x: FloatArray, r: npt.ArrayLike, params: FusionParams) -> Float
     return out
 
 
-def window_inputs(
+def frame_inputs(
     probs: npt.ArrayLike,
     hand: npt.NDArray[np.floating[Any]],
     head: npt.NDArray[np.floating[Any]],
@@ -326,8 +326,8 @@ def window_inputs(
     return out
 
 
-def window_logits(x: FloatArray, params: FusionParams) -> FloatArray:
-    """:func:`fused_logits` (N,) of one window's inputs ``x`` (N, F) of :func:`window_inputs`: the gate
+def frame_logits(x: FloatArray, params: FusionParams) -> FloatArray:
+    """:func:`fused_logits` (N,) of one window's inputs ``x`` (N, F) of :func:`frame_inputs`: the gate
     at its distance, the floor folded into the same weights, one product."""
     r = float(x[:, 1].min())
     return x @ params.weights_at(r)
@@ -437,12 +437,12 @@ __all__ = [
     "fit_fusion",
     "floor_logits",
     "floor_ramp",
+    "frame_inputs",
+    "frame_logits",
     "fused_logits",
     "fusion_inputs",
     "gate_basis",
     "gate_distance",
     "identity_weights",
     "log_softmax",
-    "window_inputs",
-    "window_logits",
 ]

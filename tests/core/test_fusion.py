@@ -20,14 +20,14 @@ from ahead.core.fusion import (
     endpoint_features,
     fit_fusion,
     floor_ramp,
+    frame_inputs,
+    frame_logits,
     fused_logits,
     fusion_inputs,
     gate_basis,
     gate_distance,
     identity_weights,
     log_softmax,
-    window_inputs,
-    window_logits,
 )
 from ahead.core.goal import goal_features
 
@@ -213,11 +213,12 @@ def test_the_shipped_gate_holds_the_model_alone_near_the_candidates() -> None:
 
 
 def test_the_frame_paths_single_window_inputs_and_logits_are_the_batched_ones() -> None:
-    # The service computes one window at a time with window_inputs / window_logits; the fit and every
+    # The service computes one window at a time with frame_inputs / frame_logits; the fit and every
     # evaluation use the batched functions. They must give the same numbers, including a hand at rest
     # (no speed, no displacement), a candidate at the palm, a model certain of 0, and the shipped gate.
     rng = np.random.default_rng(3)
-    gates = [FusionModel.load(Path("weights/fusion.json")).slot, FusionParams.identity()]
+    shipped = FusionModel.load(Path(__file__).resolve().parents[2] / "weights" / "fusion.json")
+    gates = [shipped.slot, FusionParams.identity()]
     gates.append(
         FusionParams.from_matrix(rng.normal(size=(len(KNOTS_M), len(FEATURES))), floor=rng.normal(size=10))
     )
@@ -235,9 +236,9 @@ def test_the_frame_paths_single_window_inputs_and_logits_are_the_batched_ones() 
         probs[0] = 0.0 if trial % 3 == 0 else probs[0]
         logp = np.log(np.maximum(probs, 1e-12))
         batched = fusion_inputs(logp, goal_features(hand, head, centres), endpoint_features(hand, centres))
-        single = window_inputs(probs, hand, head, centres)
+        single = frame_inputs(probs, hand, head, centres)
         worst = max(worst, float(np.abs(batched - single).max()))
         for params in gates:
             z = fused_logits(batched, gate_distance(batched), params)
-            worst = max(worst, float(np.abs(z - window_logits(single, params)).max()))
+            worst = max(worst, float(np.abs(z - frame_logits(single, params)).max()))
     assert worst < 1e-9

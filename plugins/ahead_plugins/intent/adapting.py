@@ -26,7 +26,7 @@ import numpy as np
 import numpy.typing as npt
 
 from ahead.core.adapt import AdaptConfig, Decision, OperatorLog, PhaseTrial, decide, thin
-from ahead.core.fusion import FusionModel, FusionParams, window_inputs, window_logits
+from ahead.core.fusion import FusionModel, FusionParams, frame_inputs, frame_logits
 from ahead.core.intent import Phase
 
 log = logging.getLogger("ahead.intent.adapt")
@@ -130,13 +130,13 @@ class Adapter:
         """Fused log-scores over the valid candidates (the model's ``probs``, their ``centres``)."""
         if self._pending:
             self._collect()
-        x = window_inputs(probs, hand, head, centres)  # fusion_inputs of this one window, fast
+        x = frame_inputs(probs, hand, head, centres)  # fusion_inputs of this one window, fast
         if self.adapt:
             xs = self._buffers[phase.value]
             if len(xs) >= MAX_PHASE_WINDOWS:
                 del xs[0]
             xs.append(x.astype(np.float32))
-        return window_logits(x, self.serving[phase.value])
+        return frame_logits(x, self.serving[phase.value])
 
     # ------------------------------------------------------------------ per trial
 
